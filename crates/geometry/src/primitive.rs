@@ -1,0 +1,216 @@
+//! The closed set of shapes, and the brute-force list of them.
+
+use glam::Vec3;
+
+use crate::{Aabb, Disk, Hit, Intersect, Quad, Ray, Sphere, Triangle, WatertightRay};
+
+/// One shape of the closed set strahl intersects. An enum, not a trait: the set is closed, and a
+/// `match` in the inner loop is cheaper than a virtual call. Users plug in geometry of their own
+/// through [`Intersect`] instead.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Primitive {
+    /// A triangle (watertight test).
+    Triangle(Triangle),
+    /// An analytic sphere.
+    Sphere(Sphere),
+    /// A parallelogram.
+    Quad(Quad),
+    /// A disk.
+    Disk(Disk),
+}
+
+impl From<Triangle> for Primitive {
+    fn from(t: Triangle) -> Self {
+        Self::Triangle(t)
+    }
+}
+impl From<Sphere> for Primitive {
+    fn from(s: Sphere) -> Self {
+        Self::Sphere(s)
+    }
+}
+impl From<Quad> for Primitive {
+    fn from(q: Quad) -> Self {
+        Self::Quad(q)
+    }
+}
+impl From<Disk> for Primitive {
+    fn from(d: Disk) -> Self {
+        Self::Disk(d)
+    }
+}
+
+impl Primitive {
+    /// The hit of `ray` with this shape in its interval; `primitive` of the hit is 0.
+    #[inline]
+    #[must_use]
+    pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
+        match self {
+            Self::Triangle(t) => t.intersect(ray),
+            Self::Sphere(s) => s.intersect(ray),
+            Self::Quad(q) => q.intersect(ray),
+            Self::Disk(d) => d.intersect(ray),
+        }
+    }
+
+    /// The bounding box.
+    #[inline]
+    #[must_use]
+    pub fn aabb(&self) -> Aabb {
+        match self {
+            Self::Triangle(t) => t.aabb(),
+            Self::Sphere(s) => s.aabb(),
+            Self::Quad(q) => q.aabb(),
+            Self::Disk(d) => d.aabb(),
+        }
+    }
+
+    /// The surface area.
+    #[inline]
+    #[must_use]
+    pub fn area(&self) -> f32 {
+        match self {
+            Self::Triangle(t) => t.area(),
+            Self::Sphere(s) => s.area(),
+            Self::Quad(q) => q.area(),
+            Self::Disk(d) => d.area(),
+        }
+    }
+
+    /// Whether the shape has zero area or non-finite coordinates; such shapes are never hit.
+    #[must_use]
+    pub fn is_degenerate(&self) -> bool {
+        match self {
+            Self::Triangle(t) => t.is_degenerate(),
+            Self::Sphere(s) => s.is_degenerate(),
+            Self::Quad(q) => q.is_degenerate(),
+            Self::Disk(d) => d.is_degenerate(),
+        }
+    }
+
+    /// The hit point reconstructed on the surface from the hit's parameters (barycentric
+    /// interpolation, or projection onto the sphere or the disk's plane) rather than as
+    /// `ray.at(t)`: the accurate starting point for [`Ray::spawn`].
+    #[inline]
+    #[must_use]
+    pub fn surface_point(&self, ray: &Ray, hit: &Hit) -> Vec3 {
+        match self {
+            Self::Triangle(t) => t.point(hit.barycentrics()),
+            Self::Sphere(s) => s.project(ray.at(hit.t)),
+            Self::Quad(q) => q.point(hit.uv),
+            Self::Disk(d) => {
+                let p = ray.at(hit.t);
+                p - d.normal * (p - d.center).dot(d.normal)
+            }
+        }
+    }
+
+    /// The unit geometric normal at the surface point `p` (outward for spheres; along the
+    /// winding's normal for triangles and quads).
+    #[inline]
+    #[must_use]
+    pub fn normal(&self, p: Vec3) -> Vec3 {
+        match self {
+            Self::Triangle(t) => t.normal().unwrap_or(Vec3::Z),
+            Self::Sphere(s) => s.normal(p),
+            Self::Quad(q) => q.normal().unwrap_or(Vec3::Z),
+            Self::Disk(d) => d.normal,
+        }
+    }
+}
+
+/// Brute force: every ray is tested against every primitive, in order.
+///
+/// The reference the accelerators are checked against, and the fastest choice for a handful of
+/// primitives. Of equally close hits the one earliest in the list wins.
+///
+/// # Complexity
+/// O(n) per query; [`Intersect::occluded`] stops at the first blocker.
+///
+/// ```
+/// use strahl_geometry::{Intersect, PrimitiveList, Ray, Sphere, Triangle};
+/// use glam::Vec3;
+///
+/// let list = PrimitiveList::new(vec![
+///     Sphere::new(Vec3::new(0.0, 0.0, 5.0), 1.0).into(),
+///     Triangle::new(Vec3::new(-1.0, -1.0, 2.0), Vec3::new(1.0, -1.0, 2.0), Vec3::new(0.0, 1.0, 2.0)).into(),
+/// ]);
+/// let hit = list.intersect(&Ray::new(Vec3::ZERO, Vec3::Z)).unwrap();
+/// assert_eq!((hit.primitive, hit.t), (1, 2.0));
+/// ```
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct PrimitiveList {
+    primitives: Vec<Primitive>,
+}
+
+impl PrimitiveList {
+    /// The list of `primitives`, numbered by their position.
+    ///
+    /// # Panics
+    /// If there are more than `u32::MAX` primitives.
+    #[must_use]
+    pub fn new(primitives: Vec<Primitive>) -> Self {
+        assert!(
+            u32::try_from(primitives.len()).is_ok(),
+            "at most u32::MAX primitives"
+        );
+        Self { primitives }
+    }
+
+    /// The primitives, in index order.
+    #[inline]
+    #[must_use]
+    pub fn primitives(&self) -> &[Primitive] {
+        &self.primitives
+    }
+
+    /// The number of primitives.
+    #[inline]
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.primitives.len()
+    }
+
+    /// Whether the list is empty.
+    #[inline]
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.primitives.is_empty()
+    }
+
+    /// The bounding box of all primitives.
+    #[must_use]
+    pub fn aabb(&self) -> Aabb {
+        self.primitives
+            .iter()
+            .fold(Aabb::EMPTY, |b, p| b.union(p.aabb()))
+    }
+}
+
+impl Intersect for PrimitiveList {
+    fn intersect(&self, ray: &Ray) -> Option<Hit> {
+        let mut ray = *ray;
+        let mut tri_ray = WatertightRay::new(&ray);
+        let mut best = None;
+        for (i, p) in self.primitives.iter().enumerate() {
+            let hit = match p {
+                Primitive::Triangle(t) => tri_ray.intersect(t),
+                other => other.intersect(&ray),
+            };
+            if let Some(hit) = hit {
+                ray.t_max = hit.t;
+                tri_ray = tri_ray.with_t_max(hit.t);
+                best = Some(hit.with_primitive(i as u32));
+            }
+        }
+        best
+    }
+
+    fn occluded(&self, ray: &Ray) -> bool {
+        let tri_ray = WatertightRay::new(ray);
+        self.primitives.iter().any(|p| match p {
+            Primitive::Triangle(t) => tri_ray.intersect(t).is_some(),
+            other => other.intersect(ray).is_some(),
+        })
+    }
+}

@@ -1,0 +1,45 @@
+//! Ray–disk intersection.
+//!
+//! The ray meets the disk's plane at `t = ((c − o) · n) / (d · n)`; the hit counts when the
+//! point lies within the radius, `|o + t d − c|² ≤ r²`, which is evaluated as
+//! `|(o − c) + t d|²` so that a far-away origin does not swamp the offset.
+
+use std::f32::consts::PI;
+
+use glam::Vec2;
+
+use crate::{Disk, Hit, Ray};
+
+impl Disk {
+    /// The hit of `ray` with the disk in `(t_min, t_max)`; two-sided.
+    ///
+    /// # Complexity
+    /// O(1); `atan2` for the uv of a hit.
+    #[inline]
+    #[must_use]
+    pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
+        let denom = ray.direction.dot(self.normal);
+        if denom == 0.0 || !denom.is_finite() {
+            return None;
+        }
+        let oc = ray.origin - self.center;
+        let t = -oc.dot(self.normal) / denom;
+        if !ray.contains(t) {
+            return None;
+        }
+        let local = oc + t * ray.direction;
+        let r2 = local.length_squared();
+        // Written so that a NaN also misses.
+        if r2.is_nan() || r2 > self.radius * self.radius {
+            return None;
+        }
+        let f = self.frame();
+        let phi = local.dot(f.y).atan2(local.dot(f.x));
+        let phi = if phi < 0.0 { phi + 2.0 * PI } else { phi };
+        Some(Hit {
+            t,
+            primitive: 0,
+            uv: Vec2::new(r2.sqrt() / self.radius, phi / (2.0 * PI)),
+        })
+    }
+}

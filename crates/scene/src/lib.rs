@@ -1,0 +1,4 @@
+//! The scene model of strahl: camera, materials, lights, objects and the film.
+//!
+//! This crate is a placeholder in the workspace's dependency graph: it compiles and holds no API
+//! yet. The issue "Scene model, scene files, film" fills it; see `ARCHITECTURE.md` for where it sits.

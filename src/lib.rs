@@ -1,0 +1,43 @@
+//! # strahl
+//!
+//! Classic global illumination, fast and accurate: Whitted and distributed ray tracing, radiosity,
+//! the rasterization pipelines of the lecture, and their combination.
+//!
+//! This facade re-exports each crate of the workspace as a module, and [`glam`], the one vector
+//! library they all share. See `ARCHITECTURE.md` for the crate graph and for the map from lecture
+//! terms to names.
+//!
+//! | module | crate | what it holds |
+//! | --- | --- | --- |
+//! | [`geometry`] | `strahl-geometry` | rays, shapes, watertight intersection, the [`geometry::Intersect`] trait |
+//! | [`sampling`] | `strahl-sampling` | counter-based random numbers, pixel sample patterns, warps with densities |
+//! | [`bvh`] | `strahl-bvh` | BVH acceleration on obvhs, octree, Light Buffer |
+//! | [`scene`] | `strahl-scene` | camera, materials, lights, objects, film |
+//! | [`io`] | `strahl-io` | TOML, OBJ/MTL and glTF scenes; EXR and PNG images |
+//! | [`raster`] | `strahl-raster` | the composable rasterization pipeline |
+//! | [`trace`] | `strahl-trace` | Whitted and distributed ray tracing |
+//! | [`radiosity`] | `strahl-radiosity` | patches, form factors and solvers |
+//!
+//! ```
+//! use strahl::geometry::{Intersect, Primitive, PrimitiveList, Ray, Sphere};
+//! use strahl::glam::Vec3;
+//!
+//! let scene = PrimitiveList::new(vec![Primitive::Sphere(Sphere::new(Vec3::ZERO, 1.0))]);
+//! let hit = scene.intersect(&Ray::new(Vec3::new(0.0, 0.0, -5.0), Vec3::Z)).unwrap();
+//! assert!((hit.t - 4.0).abs() < 1e-6);
+//! ```
+
+pub use glam;
+pub use strahl_bvh as bvh;
+pub use strahl_geometry as geometry;
+pub use strahl_io as io;
+pub use strahl_radiosity as radiosity;
+pub use strahl_raster as raster;
+pub use strahl_sampling as sampling;
+pub use strahl_scene as scene;
+pub use strahl_trace as trace;
+
+/// The README's Rust examples, run as doctests so that they cannot rot.
+#[cfg(doctest)]
+#[doc = include_str!("../README.md")]
+pub struct ReadmeDoctests;
