@@ -20,8 +20,14 @@
 //!
 //! With `det = U + V + W` and `T = U S_z A[k_z] + V S_z B[k_z] + W S_z C[k_z]`, the hit is at
 //! `t = T / det` with barycentrics `(U, V, W) / det`.
+//!
+//! The permutation and shear are one matrix `M` per ray, with rows `e_{k_x} − S_x e_{k_z}`,
+//! `e_{k_y} − S_y e_{k_z}` and `S_z e_{k_z}`: `(A′_x, A′_y, A_z S_z) = M (v0 − o)`. Each row has
+//! two non-zero entries, one of them exactly 1, so the product rounds exactly like the
+//! paper's `A[k_x] − S_x A[k_z]` (the other terms are exact zeros) and stays one SIMD
+//! matrix–vector product instead of data-dependent indexing.
 
-use glam::{Vec2, Vec3};
+use glam::{Mat3A, Vec2, Vec3, Vec3A};
 
 use crate::{Hit, Ray, Triangle};
 
@@ -39,9 +45,9 @@ use crate::{Hit, Ray, Triangle};
 /// ```
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct WatertightRay {
-    origin: Vec3,
-    k: [usize; 3],
-    shear: Vec3,
+    origin: Vec3A,
+    /// The transposed shear `M`: column j of `shear` is row j of `M`.
+    shear: Mat3A,
     t_min: f32,
     t_max: f32,
 }
@@ -58,11 +64,13 @@ impl WatertightRay {
         if d[kz] < 0.0 {
             std::mem::swap(&mut kx, &mut ky);
         }
-        let shear = Vec3::new(d[kx] / d[kz], d[ky] / d[kz], 1.0 / d[kz]);
+        let (sx, sy, sz) = (d[kx] / d[kz], d[ky] / d[kz], 1.0 / d[kz]);
+        let e = |k: usize| Vec3A::AXES[k];
+        // Rows of M as the columns of its transpose; M · a = (rowₓ · a, row_y · a, row_z · a).
+        let rows = Mat3A::from_cols(e(kx) - sx * e(kz), e(ky) - sy * e(kz), sz * e(kz));
         Self {
-            origin: ray.origin,
-            k: [kx, ky, kz],
-            shear,
+            origin: ray.origin.into(),
+            shear: rows.transpose(),
             t_min: ray.t_min,
             t_max: ray.t_max,
         }
@@ -93,17 +101,10 @@ impl WatertightRay {
     #[inline]
     #[must_use]
     pub fn intersect_vertices(&self, v0: Vec3, v1: Vec3, v2: Vec3) -> Option<Hit> {
-        let [kx, ky, kz] = self.k;
-        let s = self.shear;
-        let a = v0 - self.origin;
-        let b = v1 - self.origin;
-        let c = v2 - self.origin;
-        let ax = a[kx] - s.x * a[kz];
-        let ay = a[ky] - s.y * a[kz];
-        let bx = b[kx] - s.x * b[kz];
-        let by = b[ky] - s.y * b[kz];
-        let cx = c[kx] - s.x * c[kz];
-        let cy = c[ky] - s.y * c[kz];
+        let a = self.shear * (Vec3A::from(v0) - self.origin);
+        let b = self.shear * (Vec3A::from(v1) - self.origin);
+        let c = self.shear * (Vec3A::from(v2) - self.origin);
+        let (ax, ay, bx, by, cx, cy) = (a.x, a.y, b.x, b.y, c.x, c.y);
 
         let mut u = cx * by - cy * bx;
         let mut v = ax * cy - ay * cx;
@@ -123,7 +124,7 @@ impl WatertightRay {
         if det == 0.0 || !det.is_finite() {
             return None;
         }
-        let t_scaled = s.z * (u * a[kz] + v * b[kz] + w * c[kz]);
+        let t_scaled = u * a.z + v * b.z + w * c.z;
         // t = t_scaled / det must lie in (t_min, t_max); compare without dividing.
         let sign = det.signum();
         let t_signed = t_scaled * sign;

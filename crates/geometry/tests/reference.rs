@@ -276,8 +276,8 @@ fn quad_and_disk_match_f64_reference() {
 }
 
 /// The slab test is conservative: whenever a triangle inside a box is hit, the box is hit, and
-/// its interval contains the hit's t up to the triangle test's own rounding of t (γ₇ t).
-/// A BVH on these boxes therefore never loses a hit.
+/// its interval contains the hit's t up to the triangle test's own rounding of t. A BVH on
+/// these boxes therefore never loses a hit (it may only order near-ties within that rounding).
 #[test]
 fn aabb_test_is_conservative() {
     let mut rng = Rng::new(14);
@@ -301,7 +301,10 @@ fn aabb_test_is_conservative() {
                 .aabb()
                 .intersect(&ray)
                 .unwrap_or_else(|| panic!("box missed: {ray:?} {tri:?}"));
-            let slack = gamma(7) * hit.t;
+            // The triangle test's own error in t (the bound of `triangle_matches_f64_reference`).
+            let cos = tri.normal().unwrap().dot(ray.direction).abs();
+            let m = (ray.origin - tri.centroid()).length() + 2.0;
+            let slack = K as f32 * f32::EPSILON * 0.5 * m / cos.max(1e-6);
             assert!(
                 t0 - slack <= hit.t && hit.t <= t1 + slack,
                 "{t0} {} {t1}",
