@@ -2,13 +2,13 @@
 
 use std::sync::Arc;
 
-use crate::{Hit, Ray};
+use crate::{Hit, Ray, TraversalStats};
 
 /// Geometry that rays can be traced against: a brute-force [`crate::PrimitiveList`], a BVH, an
 /// octree, or user code.
 ///
-/// One required method (the closest hit) and an occlusion query with a default, so the trait is
-/// object-safe: renderers take `&dyn Intersect`. Implementations are `Sync`, so one structure is
+/// One required method (the closest hit); the occlusion query and the counted variants have
+/// defaults. The trait is object-safe: renderers take `&dyn Intersect`. Implementations are `Sync`, so one structure is
 /// shared by all render threads.
 ///
 /// Both queries consider hits with `ray.t_min < t < ray.t_max` only and honour `ray.time` for
@@ -37,6 +37,19 @@ pub trait Intersect: Sync {
     fn occluded(&self, ray: &Ray) -> bool {
         self.intersect(ray).is_some()
     }
+
+    /// [`Intersect::intersect`], adding what it cost to `stats`. The default counts the query
+    /// only; strahl's structures count nodes and primitive tests too.
+    fn intersect_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> Option<Hit> {
+        stats.rays += 1;
+        self.intersect(ray)
+    }
+
+    /// [`Intersect::occluded`], adding what it cost to `stats`.
+    fn occluded_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> bool {
+        stats.shadow_rays += 1;
+        self.occluded(ray)
+    }
 }
 
 impl<T: Intersect + ?Sized> Intersect for &T {
@@ -47,6 +60,14 @@ impl<T: Intersect + ?Sized> Intersect for &T {
     #[inline]
     fn occluded(&self, ray: &Ray) -> bool {
         (**self).occluded(ray)
+    }
+    #[inline]
+    fn intersect_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> Option<Hit> {
+        (**self).intersect_counted(ray, stats)
+    }
+    #[inline]
+    fn occluded_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> bool {
+        (**self).occluded_counted(ray, stats)
     }
 }
 
@@ -59,6 +80,14 @@ impl<T: Intersect + ?Sized> Intersect for Box<T> {
     fn occluded(&self, ray: &Ray) -> bool {
         (**self).occluded(ray)
     }
+    #[inline]
+    fn intersect_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> Option<Hit> {
+        (**self).intersect_counted(ray, stats)
+    }
+    #[inline]
+    fn occluded_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> bool {
+        (**self).occluded_counted(ray, stats)
+    }
 }
 
 impl<T: Intersect + ?Sized + Send> Intersect for Arc<T> {
@@ -69,5 +98,13 @@ impl<T: Intersect + ?Sized + Send> Intersect for Arc<T> {
     #[inline]
     fn occluded(&self, ray: &Ray) -> bool {
         (**self).occluded(ray)
+    }
+    #[inline]
+    fn intersect_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> Option<Hit> {
+        (**self).intersect_counted(ray, stats)
+    }
+    #[inline]
+    fn occluded_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> bool {
+        (**self).occluded_counted(ray, stats)
     }
 }

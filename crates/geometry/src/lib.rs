@@ -11,7 +11,8 @@
 //!   leave (Wächter and Binder 2019), the one place this is decided;
 //! - [`Frame`]: orthonormal frames (Duff et al. 2017);
 //! - [`Intersect`]: the one object-safe trait renderers trace rays through, implemented here by
-//!   the brute-force [`PrimitiveList`] and in `strahl-bvh` by the accelerators.
+//!   the brute-force [`PrimitiveList`] and in `strahl-bvh` by the accelerators, with
+//!   [`TraversalStats`] counters and the shared leaf loop [`ClosestHit`].
 //!
 //! Conventions: right-handed coordinates, `f32` throughout, hits strictly inside the ray's
 //! interval, all tests two-sided (which side is lit is the renderer's business).
@@ -37,6 +38,7 @@
 //! ```
 
 mod aabb;
+mod closest;
 mod disk;
 mod frame;
 mod hit;
@@ -51,9 +53,11 @@ mod ray_sphere;
 mod ray_triangle;
 mod spawn;
 mod sphere;
+mod stats;
 mod triangle;
 
 pub use aabb::Aabb;
+pub use closest::ClosestHit;
 pub use disk::Disk;
 pub use frame::Frame;
 pub use hit::Hit;
@@ -65,4 +69,5 @@ pub use ray_aabb::gamma;
 pub use ray_triangle::WatertightRay;
 pub use spawn::{SHADOW_EPSILON, offset_ray_origin};
 pub use sphere::Sphere;
+pub use stats::TraversalStats;
 pub use triangle::Triangle;

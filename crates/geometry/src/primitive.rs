@@ -2,7 +2,10 @@
 
 use glam::Vec3;
 
-use crate::{Aabb, Disk, Hit, Intersect, Quad, Ray, Sphere, Triangle, WatertightRay};
+use crate::{
+    Aabb, ClosestHit, Disk, Hit, Intersect, Quad, Ray, Sphere, TraversalStats, Triangle,
+    WatertightRay,
+};
 
 /// One shape of the closed set strahl intersects. An enum, not a trait: the set is closed, and a
 /// `match` in the inner loop is cheaper than a virtual call. Users plug in geometry of their own
@@ -50,6 +53,20 @@ impl Primitive {
             Self::Sphere(s) => s.intersect(ray),
             Self::Quad(q) => q.intersect(ray),
             Self::Disk(d) => d.intersect(ray),
+        }
+    }
+
+    /// Only the `t` of [`Primitive::intersect`]: cheaper for spheres and disks, whose surface
+    /// parameters cost more than the test. Traversals test candidates with this and call
+    /// [`Primitive::intersect`] once on the closest (it returns the same `t`, deterministically).
+    #[inline]
+    #[must_use]
+    pub fn intersect_t(&self, ray: &Ray) -> Option<f32> {
+        match self {
+            Self::Triangle(t) => t.intersect(ray).map(|h| h.t),
+            Self::Sphere(s) => s.intersect_t(ray),
+            Self::Quad(q) => q.intersect(ray).map(|h| h.t),
+            Self::Disk(d) => d.intersect_t(ray),
         }
     }
 
@@ -189,28 +206,38 @@ impl PrimitiveList {
 
 impl Intersect for PrimitiveList {
     fn intersect(&self, ray: &Ray) -> Option<Hit> {
-        let mut ray = *ray;
-        let mut tri_ray = WatertightRay::new(&ray);
-        let mut best = None;
-        for (i, p) in self.primitives.iter().enumerate() {
-            let hit = match p {
-                Primitive::Triangle(t) => tri_ray.intersect(t),
-                other => other.intersect(&ray),
-            };
-            if let Some(hit) = hit {
-                ray.t_max = hit.t;
-                tri_ray = tri_ray.with_t_max(hit.t);
-                best = Some(hit.with_primitive(i as u32));
-            }
-        }
-        best
+        self.intersect_counted(ray, &mut TraversalStats::default())
     }
 
     fn occluded(&self, ray: &Ray) -> bool {
+        self.occluded_counted(ray, &mut TraversalStats::default())
+    }
+
+    fn intersect_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> Option<Hit> {
+        stats.rays += 1;
+        let mut closest = ClosestHit::new(ray);
+        for (i, p) in self.primitives.iter().enumerate() {
+            closest.test(p, i as u32);
+        }
+        stats.primitive_tests += closest.tests();
+        closest.finish(|i| &self.primitives[i as usize])
+    }
+
+    fn occluded_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> bool {
+        stats.shadow_rays += 1;
         let tri_ray = WatertightRay::new(ray);
-        self.primitives.iter().any(|p| match p {
-            Primitive::Triangle(t) => tri_ray.intersect(t).is_some(),
-            other => other.intersect(ray).is_some(),
-        })
+        for (i, p) in self.primitives.iter().enumerate() {
+            let blocked = match p {
+                Primitive::Triangle(t) => tri_ray.intersect(t).is_some(),
+                other => other.intersect_t(ray).is_some(),
+            };
+            if blocked {
+                stats.primitive_tests += i as u64 + 1;
+                stats.early_exits += u64::from(i + 1 < self.primitives.len());
+                return true;
+            }
+        }
+        stats.primitive_tests += self.primitives.len() as u64;
+        false
     }
 }

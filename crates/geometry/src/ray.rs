@@ -3,7 +3,7 @@
 use glam::Vec3;
 
 /// A ray `r(t) = origin + t · direction` restricted to the open interval `t_min < t < t_max`,
-/// at an instant `time` of the shutter interval (for motion blur).
+/// at an instant `time ∈ [0, 1]` of the shutter interval (for motion blur).
 ///
 /// The direction need not be normalised: `t` is measured in units of its length, so a shadow ray
 /// from `p` to `q` can use `direction = q − p` and `t_max` just below 1.
@@ -26,7 +26,9 @@ pub struct Ray {
     pub t_min: f32,
     /// Hits at `t ≥ t_max` are ignored; closest-hit queries shrink it as they go.
     pub t_max: f32,
-    /// The instant within the shutter interval at which the ray samples the scene.
+    /// The instant within the shutter interval at which the ray samples the scene, as a
+    /// fraction: 0 at shutter open, 1 at shutter close. A primitive that moves by `motion` over
+    /// the shutter interval is at `position + time · motion`.
     pub time: f32,
 }
 

@@ -6,7 +6,7 @@
 
 use std::f32::consts::PI;
 
-use glam::Vec2;
+use glam::{Vec2, Vec3};
 
 use crate::{Disk, Hit, Ray};
 
@@ -18,6 +18,29 @@ impl Disk {
     #[inline]
     #[must_use]
     pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
+        let t = self.intersect_t(ray)?;
+        Some(Hit {
+            t,
+            primitive: 0,
+            uv: self.uv_at(ray.at(t)),
+        })
+    }
+
+    /// The polar parameters `(ρ / radius, φ / 2π)` of a point in the disk's plane.
+    #[inline]
+    #[must_use]
+    pub fn uv_at(&self, p: Vec3) -> Vec2 {
+        let local = p - self.center;
+        let f = self.frame();
+        let phi = local.dot(f.y).atan2(local.dot(f.x));
+        let phi = if phi < 0.0 { phi + 2.0 * PI } else { phi };
+        Vec2::new(local.length() / self.radius, phi / (2.0 * PI))
+    }
+
+    /// The `t` of [`Disk::intersect`] without the surface parameters (no `atan2`).
+    #[inline]
+    #[must_use]
+    pub fn intersect_t(&self, ray: &Ray) -> Option<f32> {
         let denom = ray.direction.dot(self.normal);
         if denom == 0.0 || !denom.is_finite() {
             return None;
@@ -27,19 +50,11 @@ impl Disk {
         if !ray.contains(t) {
             return None;
         }
-        let local = oc + t * ray.direction;
-        let r2 = local.length_squared();
+        let r2 = (oc + t * ray.direction).length_squared();
         // Written so that a NaN also misses.
         if r2.is_nan() || r2 > self.radius * self.radius {
             return None;
         }
-        let f = self.frame();
-        let phi = local.dot(f.y).atan2(local.dot(f.x));
-        let phi = if phi < 0.0 { phi + 2.0 * PI } else { phi };
-        Some(Hit {
-            t,
-            primitive: 0,
-            uv: Vec2::new(r2.sqrt() / self.radius, phi / (2.0 * PI)),
-        })
+        Some(t)
     }
 }

@@ -27,20 +27,29 @@ impl Sphere {
     #[inline]
     #[must_use]
     pub fn intersect(&self, ray: &Ray) -> Option<Hit> {
-        let (t0, t1) = self.intersect_roots(ray)?;
-        let t = if ray.contains(t0) {
-            t0
-        } else if ray.contains(t1) {
-            t1
-        } else {
-            return None;
-        };
+        let t = self.intersect_t(ray)?;
         let n = (ray.at(t) - self.center) / self.radius;
         Some(Hit {
             t,
             primitive: 0,
             uv: Self::uv(n),
         })
+    }
+
+    /// The `t` of [`Sphere::intersect`] without the surface parameters (whose `atan2` and
+    /// `acos` cost several times the test itself): for traversal, where most hits are
+    /// superseded by closer ones.
+    #[inline]
+    #[must_use]
+    pub fn intersect_t(&self, ray: &Ray) -> Option<f32> {
+        let (t0, t1) = self.intersect_roots(ray)?;
+        if ray.contains(t0) {
+            Some(t0)
+        } else if ray.contains(t1) {
+            Some(t1)
+        } else {
+            None
+        }
     }
 
     /// Both roots `t₀ ≤ t₁` of the ray's line with the sphere, whatever the ray's interval, or

@@ -1,0 +1,162 @@
+//! The leaf loop shared by every traversal: the closest hit over candidate primitives.
+
+use glam::Vec3;
+
+use crate::{Hit, Primitive, Ray, WatertightRay};
+
+/// Accumulates the closest hit of one ray over candidate primitives, shrinking the ray's
+/// interval as closer hits are found. Brute force, BVH, octree and Light Buffer all test their
+/// leaves through it, so they agree hit for hit.
+///
+/// Triangles and parallelograms keep their surface parameters as they are found; for spheres
+/// and disks only `t` is computed per candidate and the parameters once, in
+/// [`ClosestHit::finish`].
+///
+/// ```
+/// use strahl_geometry::{ClosestHit, Primitive, Ray, Sphere, Triangle};
+/// use glam::Vec3;
+///
+/// let prims: Vec<Primitive> = vec![
+///     Sphere::new(Vec3::new(0.0, 0.0, 5.0), 1.0).into(),
+///     Triangle::new(Vec3::new(-1.0, -1.0, 2.0), Vec3::new(1.0, -1.0, 2.0), Vec3::Y + 2.0 * Vec3::Z).into(),
+/// ];
+/// let ray = Ray::new(Vec3::ZERO, Vec3::Z);
+/// let mut closest = ClosestHit::new(&ray);
+/// for (i, p) in prims.iter().enumerate() {
+///     closest.test(p, i as u32);
+/// }
+/// assert_eq!(closest.finish(|i| &prims[i as usize]).map(|h| h.primitive), Some(1));
+/// ```
+#[derive(Clone, Debug)]
+pub struct ClosestHit {
+    ray: Ray,
+    tri: WatertightRay,
+    best: Option<Best>,
+    tests: u64,
+}
+
+#[derive(Clone, Copy, Debug)]
+struct Best {
+    hit: Hit,
+    /// Whether `hit.uv` still has to be computed (spheres, disks).
+    needs_uv: bool,
+    /// The ray origin's shift that placed a moving primitive at the ray's time.
+    shift: Vec3,
+}
+
+impl ClosestHit {
+    /// Starts the search along `ray` within its interval.
+    #[inline]
+    #[must_use]
+    pub fn new(ray: &Ray) -> Self {
+        Self {
+            ray: *ray,
+            tri: WatertightRay::new(ray),
+            best: None,
+            tests: 0,
+        }
+    }
+
+    /// The current end of the interval: the closest hit's `t`, or the ray's `t_max`.
+    #[inline]
+    #[must_use]
+    pub fn t_max(&self) -> f32 {
+        self.ray.t_max
+    }
+
+    /// The number of primitive tests made so far.
+    #[inline]
+    #[must_use]
+    pub fn tests(&self) -> u64 {
+        self.tests
+    }
+
+    /// Tests `primitive` (numbered `index` in the caller's numbering); returns whether it is
+    /// the closest hit so far.
+    #[inline]
+    pub fn test(&mut self, primitive: &Primitive, index: u32) -> bool {
+        self.tests += 1;
+        let found = match primitive {
+            Primitive::Triangle(t) => self.tri.intersect(t).map(|h| (h, false)),
+            Primitive::Quad(q) => q.intersect(&self.ray).map(|h| (h, false)),
+            other => other.intersect_t(&self.ray).map(|t| {
+                (
+                    Hit {
+                        t,
+                        primitive: 0,
+                        uv: glam::Vec2::ZERO,
+                    },
+                    true,
+                )
+            }),
+        };
+        self.record(found, index, Vec3::ZERO)
+    }
+
+    /// Tests `primitive` displaced by `offset` (a moving primitive placed at the ray's time):
+    /// equivalently, the ray with its origin moved by `−offset`.
+    #[inline]
+    pub fn test_moved(&mut self, primitive: &Primitive, index: u32, offset: Vec3) -> bool {
+        if offset == Vec3::ZERO {
+            return self.test(primitive, index);
+        }
+        self.tests += 1;
+        let moved = Ray {
+            origin: self.ray.origin - offset,
+            ..self.ray
+        };
+        let found = match primitive {
+            Primitive::Triangle(t) => WatertightRay::new(&moved).intersect(t).map(|h| (h, false)),
+            Primitive::Quad(q) => q.intersect(&moved).map(|h| (h, false)),
+            other => other.intersect_t(&moved).map(|t| {
+                (
+                    Hit {
+                        t,
+                        primitive: 0,
+                        uv: glam::Vec2::ZERO,
+                    },
+                    true,
+                )
+            }),
+        };
+        self.record(found, index, offset)
+    }
+
+    #[inline]
+    fn record(&mut self, found: Option<(Hit, bool)>, index: u32, shift: Vec3) -> bool {
+        let Some((hit, needs_uv)) = found else {
+            return false;
+        };
+        self.ray.t_max = hit.t;
+        self.tri = self.tri.with_t_max(hit.t);
+        self.best = Some(Best {
+            hit: hit.with_primitive(index),
+            needs_uv,
+            shift,
+        });
+        true
+    }
+
+    /// The closest hit, with its surface parameters; `primitive(index)` gives back the
+    /// primitive of an index passed to [`ClosestHit::test`].
+    #[inline]
+    #[must_use]
+    pub fn finish<'a>(self, primitive: impl FnOnce(u32) -> &'a Primitive) -> Option<Hit> {
+        let best = self.best?;
+        if !best.needs_uv {
+            return Some(best.hit);
+        }
+        // The parameters of the winner only, from its hit point.
+        let ray = Ray {
+            origin: self.ray.origin - best.shift,
+            ..self.ray
+        };
+        let p = ray.at(best.hit.t);
+        let uv = match primitive(best.hit.primitive) {
+            Primitive::Sphere(s) => crate::Sphere::uv(s.normal(p)),
+            Primitive::Disk(d) => d.uv_at(p),
+            _ => best.hit.uv,
+        };
+        Some(Hit { uv, ..best.hit })
+    }
+}
