@@ -25,7 +25,7 @@ use crate::{Hit, Primitive, Ray, WatertightRay};
 /// for (i, p) in prims.iter().enumerate() {
 ///     closest.test(p, i as u32);
 /// }
-/// assert_eq!(closest.finish(|i| &prims[i as usize]).map(|h| h.primitive), Some(1));
+/// assert_eq!(closest.finish().map(|h| h.primitive), Some(1));
 /// ```
 #[derive(Clone, Debug)]
 pub struct ClosestHit {
@@ -38,8 +38,8 @@ pub struct ClosestHit {
 #[derive(Clone, Copy, Debug)]
 struct Best {
     hit: Hit,
-    /// Whether `hit.uv` still has to be computed (spheres, disks).
-    needs_uv: bool,
+    /// The sphere or disk whose `uv` is still to be computed, if any.
+    deferred: Option<Primitive>,
     /// The ray origin's shift that placed a moving primitive at the ray's time.
     shift: Vec3,
 }
@@ -77,20 +77,11 @@ impl ClosestHit {
     pub fn test(&mut self, primitive: &Primitive, index: u32) -> bool {
         self.tests += 1;
         let found = match primitive {
-            Primitive::Triangle(t) => self.tri.intersect(t).map(|h| (h, false)),
-            Primitive::Quad(q) => q.intersect(&self.ray).map(|h| (h, false)),
-            other => other.intersect_t(&self.ray).map(|t| {
-                (
-                    Hit {
-                        t,
-                        primitive: 0,
-                        uv: glam::Vec2::ZERO,
-                    },
-                    true,
-                )
-            }),
+            Primitive::Triangle(t) => self.tri.intersect(t),
+            Primitive::Quad(q) => q.intersect(&self.ray),
+            other => other.intersect_t(&self.ray).map(deferred),
         };
-        self.record(found, index, Vec3::ZERO)
+        self.record(found, primitive, index, Vec3::ZERO)
     }
 
     /// Tests `primitive` displaced by `offset` (a moving primitive placed at the ray's time):
@@ -106,57 +97,59 @@ impl ClosestHit {
             ..self.ray
         };
         let found = match primitive {
-            Primitive::Triangle(t) => WatertightRay::new(&moved).intersect(t).map(|h| (h, false)),
-            Primitive::Quad(q) => q.intersect(&moved).map(|h| (h, false)),
-            other => other.intersect_t(&moved).map(|t| {
-                (
-                    Hit {
-                        t,
-                        primitive: 0,
-                        uv: glam::Vec2::ZERO,
-                    },
-                    true,
-                )
-            }),
+            Primitive::Triangle(t) => WatertightRay::new(&moved).intersect(t),
+            Primitive::Quad(q) => q.intersect(&moved),
+            other => other.intersect_t(&moved).map(deferred),
         };
-        self.record(found, index, offset)
+        self.record(found, primitive, index, offset)
     }
 
     #[inline]
-    fn record(&mut self, found: Option<(Hit, bool)>, index: u32, shift: Vec3) -> bool {
-        let Some((hit, needs_uv)) = found else {
-            return false;
-        };
+    fn record(
+        &mut self,
+        found: Option<Hit>,
+        primitive: &Primitive,
+        index: u32,
+        shift: Vec3,
+    ) -> bool {
+        let Some(hit) = found else { return false };
         self.ray.t_max = hit.t;
         self.tri = self.tri.with_t_max(hit.t);
+        let deferred =
+            matches!(primitive, Primitive::Sphere(_) | Primitive::Disk(_)).then_some(*primitive);
         self.best = Some(Best {
             hit: hit.with_primitive(index),
-            needs_uv,
+            deferred,
             shift,
         });
         true
     }
 
-    /// The closest hit, with its surface parameters; `primitive(index)` gives back the
-    /// primitive of an index passed to [`ClosestHit::test`].
+    /// The closest hit, with its surface parameters.
     #[inline]
     #[must_use]
-    pub fn finish<'a>(self, primitive: impl FnOnce(u32) -> &'a Primitive) -> Option<Hit> {
+    pub fn finish(self) -> Option<Hit> {
         let best = self.best?;
-        if !best.needs_uv {
+        let Some(primitive) = best.deferred else {
             return Some(best.hit);
-        }
-        // The parameters of the winner only, from its hit point.
-        let ray = Ray {
-            origin: self.ray.origin - best.shift,
-            ..self.ray
         };
-        let p = ray.at(best.hit.t);
-        let uv = match primitive(best.hit.primitive) {
+        // The parameters of the winner only, from its hit point.
+        let p = self.ray.origin - best.shift + best.hit.t * self.ray.direction;
+        let uv = match primitive {
             Primitive::Sphere(s) => crate::Sphere::uv(s.normal(p)),
             Primitive::Disk(d) => d.uv_at(p),
             _ => best.hit.uv,
         };
         Some(Hit { uv, ..best.hit })
+    }
+}
+
+/// A hit whose surface parameters are computed in [`ClosestHit::finish`].
+#[inline]
+fn deferred(t: f32) -> Hit {
+    Hit {
+        t,
+        primitive: 0,
+        uv: glam::Vec2::ZERO,
     }
 }

@@ -220,7 +220,7 @@ impl Intersect for PrimitiveList {
             closest.test(p, i as u32);
         }
         stats.primitive_tests += closest.tests();
-        closest.finish(|i| &self.primitives[i as usize])
+        closest.finish()
     }
 
     fn occluded_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> bool {
