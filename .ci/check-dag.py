@@ -33,7 +33,7 @@ EXTERNAL = {
     "strahl-raster": COMMON,
     "strahl-trace": COMMON,
     "strahl-radiosity": COMMON | {"nalgebra-sparse"},
-    "strahl": COMMON,
+    "strahl": COMMON | {"embree", "cgmath"},  # the optional benchmark peer and its vectors
     "strahl-cli": COMMON | {"clap", "indicatif", "serde", "serde_json", "toml", "image"},
 }
 

@@ -1,4 +1,21 @@
-//! Acceleration structures for strahl: a BVH on obvhs, an octree and the Light Buffer.
+//! Acceleration structures for strahl: why ray tracing is slow, and what makes it fast.
 //!
-//! This crate is a placeholder in the workspace's dependency graph: it compiles and holds no API
-//! yet. The issue "BVH acceleration on obvhs" fills it; see `ARCHITECTURE.md` for where it sits.
+//! A ray tracer that tests every ray against every object costs O(rays × objects). This crate
+//! has the lecture's answers behind the one trait renderers use,
+//! [`Intersect`](strahl_geometry::Intersect), and the same [`TraversalStats`] counters, so
+//! that a user can see and measure the difference:
+//!
+//! - [`Bvh`]: a bounding volume hierarchy built by obvhs (PLOC) and traversed front to back,
+//!   with moving primitives bounded by swept boxes;
+//! - [`Accelerator`]: the scene-level choice between brute force and a BVH, by a measured
+//!   primitive count.
+//!
+//! Brute force itself is [`PrimitiveList`](strahl_geometry::PrimitiveList) in
+//! `strahl-geometry`. obvhs types never appear in this crate's API.
+
+mod auto;
+mod bvh;
+
+pub use auto::{Accelerator, BRUTE_FORCE_MAX_PRIMITIVES};
+pub use bvh::{Bvh, Quality};
+pub use strahl_geometry::TraversalStats;

@@ -7,8 +7,8 @@
 //! - one file per ray–shape test: [`WatertightRay`] (Woop, Benthin and Wald 2013: no ray through
 //!   a shared edge or vertex of a closed mesh misses both triangles), the stable ray–sphere
 //!   quadratic (Haines et al. 2019), parallelogram, disk, and the conservative slab test;
-//! - [`offset_ray_origin`] and [`Ray::spawn`]: secondary rays that do not hit the surface they
-//!   leave (Wächter and Binder 2019), the one place this is decided;
+//! - [`SurfacePoint`] and [`offset_ray_origin`]: secondary rays that do not hit the surface
+//!   they leave (after Wächter and Binder 2019), the one place this is decided;
 //! - [`Frame`]: orthonormal frames (Duff et al. 2017);
 //! - [`Intersect`]: the one object-safe trait renderers trace rays through, implemented here by
 //!   the brute-force [`PrimitiveList`] and in `strahl-bvh` by the accelerators, with
@@ -29,11 +29,11 @@
 //! let eye = Ray::new(Vec3::new(3.0, 0.5, -3.0), Vec3::new(0.0, -0.5, 3.0));
 //! let hit = scene.intersect(&eye).expect("the floor");
 //! assert_eq!(hit.primitive, 0);
-//! let p = scene.primitives()[0].surface_point(&eye, &hit);
-//! let shadow = Ray::spawn_to(p, Vec3::Y, Vec3::new(0.0, 10.0, 0.0));
+//! let at = scene.primitives()[0].surface(&eye, &hit);
+//! let shadow = at.spawn_to(Vec3::new(0.0, 10.0, 0.0));
 //! assert!(!scene.occluded(&shadow));
-//! // A light straight behind the sphere as seen from p.
-//! let blocked = Ray::spawn_to(p, Vec3::Y, Vec3::new(-27.0, 10.0, 0.0));
+//! // A light straight behind the sphere as seen from the hit point (3, 0, 0).
+//! let blocked = at.spawn_to(Vec3::new(-27.0, 10.0, 0.0));
 //! assert!(scene.occluded(&blocked));
 //! ```
 
@@ -67,7 +67,7 @@ pub use quad::Quad;
 pub use ray::Ray;
 pub use ray_aabb::gamma;
 pub use ray_triangle::WatertightRay;
-pub use spawn::{SHADOW_EPSILON, offset_ray_origin};
+pub use spawn::{SHADOW_EPSILON, SurfacePoint, offset_ray_origin};
 pub use sphere::Sphere;
 pub use stats::TraversalStats;
 pub use triangle::Triangle;

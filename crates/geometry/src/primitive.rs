@@ -3,8 +3,8 @@
 use glam::Vec3;
 
 use crate::{
-    Aabb, ClosestHit, Disk, Hit, Intersect, Quad, Ray, Sphere, TraversalStats, Triangle,
-    WatertightRay,
+    Aabb, ClosestHit, Disk, Hit, Intersect, Quad, Ray, Sphere, SurfacePoint, TraversalStats,
+    Triangle, WatertightRay,
 };
 
 /// One shape of the closed set strahl intersects. An enum, not a trait: the set is closed, and a
@@ -70,6 +70,22 @@ impl Primitive {
         }
     }
 
+    /// The same shape moved by `offset`.
+    #[inline]
+    #[must_use]
+    pub fn translated(self, offset: Vec3) -> Self {
+        match self {
+            Self::Triangle(t) => Triangle::new(t.v0 + offset, t.v1 + offset, t.v2 + offset).into(),
+            Self::Sphere(s) => Sphere::new(s.center + offset, s.radius).into(),
+            Self::Quad(q) => Quad::new(q.origin + offset, q.edge0, q.edge1).into(),
+            Self::Disk(d) => Disk {
+                center: d.center + offset,
+                ..d
+            }
+            .into(),
+        }
+    }
+
     /// The bounding box.
     #[inline]
     #[must_use]
@@ -107,7 +123,7 @@ impl Primitive {
 
     /// The hit point reconstructed on the surface from the hit's parameters (barycentric
     /// interpolation, or projection onto the sphere or the disk's plane) rather than as
-    /// `ray.at(t)`: the accurate starting point for [`Ray::spawn`].
+    /// `ray.at(t)`: the accurate starting point for secondary rays ([`Primitive::surface`]).
     #[inline]
     #[must_use]
     pub fn surface_point(&self, ray: &Ray, hit: &Hit) -> Vec3 {
@@ -119,6 +135,28 @@ impl Primitive {
                 let p = ray.at(hit.t);
                 p - d.normal * (p - d.center).dot(d.normal)
             }
+        }
+    }
+
+    /// The largest absolute coordinate of the shape's bounding box: the scale of the rounding
+    /// errors of points on it and of tests against it (see [`crate::offset_ray_origin`]).
+    #[inline]
+    #[must_use]
+    pub fn magnitude(&self) -> f32 {
+        let b = self.aabb();
+        b.min.abs().max(b.max.abs()).max_element()
+    }
+
+    /// Where `ray` hit this shape: the point reconstructed on the surface, the geometric normal
+    /// and the shape's magnitude, from which secondary rays are spawned.
+    #[inline]
+    #[must_use]
+    pub fn surface(&self, ray: &Ray, hit: &Hit) -> SurfacePoint {
+        let point = self.surface_point(ray, hit);
+        SurfacePoint {
+            point,
+            normal: self.normal(point),
+            magnitude: self.magnitude(),
         }
     }
 

@@ -68,7 +68,7 @@ impl Triangle {
     /// The point with barycentrics `b = (b₀, b₁, b₂)`: `b₀ v0 + b₁ v1 + b₂ v2`.
     ///
     /// This is the accurate way to place a hit point (error a few ulps of the vertices), which
-    /// [`crate::offset_ray_origin`] relies on; `ray.at(t)` carries the error of `t · |d|`.
+    /// secondary rays rely on ([`crate::SurfacePoint`]); `ray.at(t)` carries the error of `t · |d|`.
     #[inline]
     #[must_use]
     pub fn point(&self, b: Vec3) -> Vec3 {

@@ -1,4 +1,4 @@
-//! Secondary rays spawned with `Ray::spawn*` never hit the surface they leave, at any scale
+//! Secondary rays spawned from a `SurfacePoint` never hit the surface they leave, at any scale
 //! and distance from the origin; and frames are orthonormal.
 
 mod common;
@@ -63,15 +63,15 @@ fn spawned_rays_do_not_hit_their_own_surface() {
         let Some(hit) = prim.intersect(&eye) else {
             continue;
         };
-        let p = prim.surface_point(&eye, &hit);
-        let n = prim.normal(p);
+        let at = prim.surface(&eye, &hit);
+        let (p, n) = (at.point, at.normal);
         let list = PrimitiveList::new(vec![prim]);
         tested += 1;
         // Leaving on either side: a planar shape must not be hit at all; a sphere, entered,
         // only at its far side, not within a few offsets of the starting point.
         for same_side in [true, false] {
             let d = hemisphere(&mut rng, n, same_side);
-            let ray = Ray::spawn(p, n, d);
+            let ray = at.spawn(d);
             if let Some(h) = list.intersect(&ray) {
                 let far_side = match prim {
                     Primitive::Sphere(s) if !same_side => {
@@ -93,7 +93,7 @@ fn spawned_rays_do_not_hit_their_own_surface() {
         // A shadow ray toward a point light on the normal's side is not blocked by the surface
         // (for a sphere: a light outside, where the outward normal points).
         let light = p + hemisphere(&mut rng, n, true) * scale * rng.log_range(0.1, 10.0);
-        if list.occluded(&Ray::spawn_to(p, n, light)) {
+        if list.occluded(&at.spawn_to(light)) {
             self_hits += 1;
         }
     }
@@ -163,4 +163,58 @@ fn frames_are_orthonormal_and_right_handed() {
         }
         assert!((f.x.cross(f.y) - f.z).length() < 1e-5, "{f:?}");
     }
+}
+
+/// Walls on the coordinate planes of a box of size `l` (the Cornell box's right wall and floor
+/// lie on x = 0 and y = 0): points near the planes and the corners, whose own coordinates are
+/// tiny while the walls' are large. Rays leave on both sides without hitting the wall.
+#[test]
+fn points_near_coordinate_planes_of_large_walls() {
+    let mut rng = Rng::new(24);
+    let mut self_hits = 0;
+    let mut tested = 0;
+    for l in [1e-3_f32, 1.0, 556.0, 1e4] {
+        let walls: [Primitive; 3] = [
+            Triangle::new(Vec3::ZERO, Vec3::new(0.0, l, 0.0), Vec3::new(0.0, 0.0, l)).into(),
+            Triangle::new(Vec3::ZERO, Vec3::new(0.0, 0.0, l), Vec3::new(l, 0.0, 0.0)).into(),
+            Quad::new(Vec3::ZERO, Vec3::new(l, 0.0, 0.0), Vec3::new(0.0, l, 0.0)).into(),
+        ];
+        for wall in walls {
+            let list = PrimitiveList::new(vec![wall]);
+            let n = wall.normal(Vec3::ZERO);
+            for _ in 0..20_000 {
+                // Points near a corner or an edge of the wall (log-uniform coordinates).
+                let target = wall.aabb().min
+                    + (wall.aabb().max - wall.aabb().min)
+                        * Vec3::new(
+                            rng.log_range(1e-6, 0.5),
+                            rng.log_range(1e-6, 0.5),
+                            rng.log_range(1e-6, 0.5),
+                        );
+                let target = target - n * n.dot(target);
+                let eye = Ray::new(target + (n + 0.3 * rng.unit()) * l, Vec3::ZERO);
+                let eye = Ray {
+                    direction: target - eye.origin,
+                    ..eye
+                };
+                let Some(hit) = list.intersect(&eye) else {
+                    continue;
+                };
+                let at = wall.surface(&eye, &hit);
+                tested += 1;
+                for same_side in [true, false] {
+                    if list.occluded(&at.spawn(hemisphere(&mut rng, n, same_side))) {
+                        self_hits += 1;
+                    }
+                }
+                let light =
+                    at.point + hemisphere(&mut rng, n, true) * l * rng.log_range(1e-2, 10.0);
+                if list.occluded(&at.spawn_to(light)) {
+                    self_hits += 1;
+                }
+            }
+        }
+    }
+    assert!(tested > 100_000, "{tested}");
+    assert_eq!(self_hits, 0, "{self_hits} self-hits of {tested} points");
 }

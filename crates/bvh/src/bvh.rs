@@ -1,0 +1,508 @@
+//! A bounding volume hierarchy built by obvhs and traversed by strahl.
+//!
+//! Kay and Kajiya (1986) and Goldsmith and Salmon (1987): a tree of boxes, each containing its
+//! children, turns the brute-force O(rays × objects) into roughly O(rays × log objects). The tree
+//! is built by obvhs (Meister and Bittner's PLOC, with optional reinsertion and SAH leaf
+//! collapse, Meister et al. 2018 and 2020); strahl keeps obvhs's binary node layout (`Bvh2`)
+//! privately and traverses it with its own loop, because:
+//!
+//! - the leaf test must be the watertight one (obvhs's Möller–Trumbore leaks at shared edges);
+//! - the node test must be conservative (pbrt-v4's `1 + 2γ₃` widening, and a ray lying in a
+//!   box's face plane is inside it), where obvhs's loses grazing hits;
+//! - rays carry a time for moving primitives, and queries fill [`TraversalStats`].
+//!
+//! Traversal is front to back: of the two children of a node the nearer is visited first and
+//! the farther one is pushed with its entry distance, and popped nodes whose entry lies beyond
+//! the closest hit so far are skipped. Shadow rays stop at the first blocker.
+//!
+//! Moving primitives (a displacement `m` over the shutter interval) are bounded by their swept
+//! boxes `B ∪ (B + m)`; the leaf test places the primitive at `p + time · m` for the ray's time.
+
+use std::time::Duration;
+
+use glam::{Vec3, Vec3A};
+use obvhs::{BvhBuildParams, aabb::Aabb as ObvhsAabb, bvh2::Bvh2};
+use strahl_geometry::{
+    Aabb, ClosestHit, Hit, Intersect, Primitive, Ray, TraversalStats, WatertightRay, gamma,
+};
+
+/// How much effort the build spends on tree quality, mapped onto obvhs's build presets.
+///
+/// Faster builds give slower traversal; `Fast` is a good default for a render, `Medium` and
+/// above pay off when many rays are traced through one tree. The `bvh` benchmark measures each.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Quality {
+    /// `fastest_build`: PLOC with the minimum search radius, one primitive per leaf.
+    Fastest,
+    /// `very_fast_build`: minimal PLOC, a little reinsertion, SAH leaf collapse.
+    VeryFast,
+    /// `fast_build`: a wider PLOC search, more reinsertion.
+    #[default]
+    Fast,
+    /// `medium_build`: about Embree's build time, with better traversal.
+    Medium,
+    /// `slow_build`: the widest PLOC search and much reinsertion.
+    Slow,
+    /// `very_slow_build`: full reinsertion passes.
+    VerySlow,
+}
+
+impl Quality {
+    /// All settings, fastest build first.
+    pub const ALL: [Self; 6] = [
+        Self::Fastest,
+        Self::VeryFast,
+        Self::Fast,
+        Self::Medium,
+        Self::Slow,
+        Self::VerySlow,
+    ];
+
+    fn params(self) -> BvhBuildParams {
+        match self {
+            Self::Fastest => BvhBuildParams::fastest_build(),
+            Self::VeryFast => BvhBuildParams::very_fast_build(),
+            Self::Fast => BvhBuildParams::fast_build(),
+            Self::Medium => BvhBuildParams::medium_build(),
+            Self::Slow => BvhBuildParams::slow_build(),
+            Self::VerySlow => BvhBuildParams::very_slow_build(),
+        }
+    }
+}
+
+/// Depth up to which the traversal stack lives on the machine stack.
+const STACK: usize = 64;
+
+/// A bounding volume hierarchy over [`Primitive`]s, optionally moving.
+///
+/// Hits report the caller's own primitive indices. Degenerate primitives (zero area, non-finite
+/// coordinates) are left out of the tree: they are never hit, as with brute force.
+///
+/// # Complexity
+/// Build O(n log n) (parallel with the `parallel` feature); a query visits O(log n) nodes for
+/// well-distributed scenes, O(n) in the worst case.
+///
+/// ```
+/// use strahl_bvh::Bvh;
+/// use strahl_geometry::{Intersect, Primitive, Ray, Sphere};
+/// use glam::Vec3;
+///
+/// let spheres: Vec<Primitive> =
+///     (0..100).map(|i| Sphere::new(Vec3::new(i as f32 * 3.0, 0.0, 0.0), 1.0).into()).collect();
+/// let bvh = Bvh::new(&spheres);
+/// let hit = bvh.intersect(&Ray::new(Vec3::new(30.0, 0.0, -5.0), Vec3::Z)).unwrap();
+/// assert_eq!((hit.primitive, hit.t), (10, 4.0));
+/// ```
+#[derive(Clone)]
+pub struct Bvh {
+    tree: Bvh2,
+    /// The primitives in leaf order: a leaf's range indexes this directly.
+    primitives: Vec<Primitive>,
+    /// The caller's index of each primitive, in leaf order.
+    ids: Vec<u32>,
+    /// Displacements over the shutter interval, in leaf order; empty if nothing moves.
+    motion: Vec<Vec3>,
+    /// The number of primitives given to the build (degenerate ones included).
+    len: usize,
+    aabb: Aabb,
+    depth: usize,
+}
+
+impl std::fmt::Debug for Bvh {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Bvh")
+            .field("len", &self.len)
+            .field("nodes", &self.node_count())
+            .field("depth", &self.depth)
+            .field("moving", &!self.motion.is_empty())
+            .field("aabb", &self.aabb)
+            .finish()
+    }
+}
+
+impl Bvh {
+    /// A BVH over `primitives` with the default [`Quality`].
+    ///
+    /// # Panics
+    /// If there are more than `u32::MAX` primitives.
+    #[must_use]
+    pub fn new(primitives: &[Primitive]) -> Self {
+        Self::build(primitives, &[], Quality::default())
+    }
+
+    /// A BVH over `primitives` built with the given effort.
+    ///
+    /// # Panics
+    /// If there are more than `u32::MAX` primitives.
+    #[must_use]
+    pub fn with_quality(primitives: &[Primitive], quality: Quality) -> Self {
+        Self::build(primitives, &[], quality)
+    }
+
+    /// A BVH over primitives that move: primitive `i` is displaced by `time · motion[i]` at a
+    /// ray's `time` ∈ [0, 1]. Primitives with a non-finite motion are left out.
+    ///
+    /// # Panics
+    /// If `motion.len() != primitives.len()`, or there are more than `u32::MAX` primitives.
+    #[must_use]
+    pub fn with_motion(primitives: &[Primitive], motion: &[Vec3], quality: Quality) -> Self {
+        assert_eq!(
+            motion.len(),
+            primitives.len(),
+            "one displacement per primitive"
+        );
+        Self::build(primitives, motion, quality)
+    }
+
+    fn build(primitives: &[Primitive], motion: &[Vec3], quality: Quality) -> Self {
+        assert!(
+            u32::try_from(primitives.len()).is_ok(),
+            "at most u32::MAX primitives"
+        );
+        let moving = motion.iter().any(|m| *m != Vec3::ZERO);
+        let swept = |i: usize| {
+            let b = primitives[i].aabb();
+            match motion.get(i) {
+                Some(&m) if moving => b.union(Aabb::new(b.min + m, b.max + m)),
+                _ => b,
+            }
+        };
+        let keep: Vec<usize> = (0..primitives.len())
+            .filter(|&i| !primitives[i].is_degenerate())
+            .filter(|&i| {
+                let b = swept(i);
+                b.min.is_finite() && b.max.is_finite() && !b.is_empty()
+            })
+            .collect();
+        let boxes: Vec<ObvhsAabb> = keep
+            .iter()
+            .map(|&i| {
+                let b = swept(i);
+                ObvhsAabb::new(b.min.into(), b.max.into())
+            })
+            .collect();
+        let aabb = keep.iter().fold(Aabb::EMPTY, |a, &i| a.union(swept(i)));
+        let tree = if boxes.is_empty() {
+            Bvh2::default()
+        } else {
+            obvhs::bvh2::builder::build_bvh2(&boxes, quality.params(), &mut Duration::default())
+        };
+        let order = |k: &u32| keep[*k as usize];
+        let primitives_laid = tree
+            .primitive_indices
+            .iter()
+            .map(|k| primitives[order(k)])
+            .collect();
+        let ids = tree
+            .primitive_indices
+            .iter()
+            .map(|k| order(k) as u32)
+            .collect();
+        let motion = if moving {
+            tree.primitive_indices
+                .iter()
+                .map(|k| motion[order(k)])
+                .collect()
+        } else {
+            Vec::new()
+        };
+        let depth = tree_depth(&tree);
+        Self {
+            tree,
+            primitives: primitives_laid,
+            ids,
+            motion,
+            len: primitives.len(),
+            aabb,
+            depth,
+        }
+    }
+
+    /// The number of primitives the tree was built over (degenerate ones included).
+    #[must_use]
+    pub fn len(&self) -> usize {
+        self.len
+    }
+
+    /// Whether the tree was built over no primitive.
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+
+    /// The bounding box of all (swept) primitives.
+    #[must_use]
+    pub fn aabb(&self) -> Aabb {
+        self.aabb
+    }
+
+    /// The number of nodes, leaves included.
+    #[must_use]
+    pub fn node_count(&self) -> usize {
+        self.tree.nodes.len()
+    }
+
+    /// The number of levels below the root (0 for a single leaf or an empty tree).
+    #[must_use]
+    pub fn depth(&self) -> usize {
+        self.depth
+    }
+
+    /// Whether any primitive moves.
+    #[must_use]
+    pub fn is_moving(&self) -> bool {
+        !self.motion.is_empty()
+    }
+
+    /// Front-to-back traversal; `visit.leaf(first, count)` tests a leaf's primitives and
+    /// returns `false` to stop; `visit.t_max()` is the current end of the ray's interval.
+    #[inline(always)]
+    fn traverse(&self, ray: &Ray, stats: &mut TraversalStats, visit: &mut impl Visit) {
+        let nodes = &self.tree.nodes;
+        if nodes.is_empty() {
+            return;
+        }
+        let slab = Slab::new(ray);
+        stats.node_visits += 1;
+        let root = &nodes[0];
+        if slab.enter(root.aabb(), visit.t_max()).is_none() {
+            return;
+        }
+        if root.is_leaf() {
+            visit.leaf(self, root.first_index as usize, root.prim_count as usize);
+            return;
+        }
+        let mut small = [(0u32, 0.0f32); STACK];
+        let mut large = Vec::new();
+        let mut len = 0usize;
+        let deep = self.depth >= STACK;
+        let mut current = root.first_index;
+        loop {
+            let (l, r) = (current as usize, current as usize + 1);
+            let (left, right) = (&nodes[l], &nodes[r]);
+            stats.node_visits += 2;
+            let bound = visit.t_max();
+            let tl = slab.enter(left.aabb(), bound);
+            let tr = slab.enter(right.aabb(), bound);
+            // Nearer child first; leaves are tested at once, inner nodes descended or pushed.
+            let (near, far) = match (tl, tr) {
+                (Some(a), Some(b)) if b < a => (Some((right, b)), Some((left, a))),
+                (Some(a), Some(b)) => (Some((left, a)), Some((right, b))),
+                (Some(a), None) => (Some((left, a)), None),
+                (None, Some(b)) => (Some((right, b)), None),
+                (None, None) => (None, None),
+            };
+            let mut next = None;
+            for (node, t) in [near, far].into_iter().flatten() {
+                if node.is_leaf() {
+                    // The far leaf may have fallen behind a hit in the near one.
+                    let count = node.prim_count as usize;
+                    if t <= visit.t_max() && !visit.leaf(self, node.first_index as usize, count) {
+                        return;
+                    }
+                } else if next.is_none() {
+                    next = Some(node.first_index);
+                } else if deep {
+                    large.push((node.first_index, t));
+                } else {
+                    small[len] = (node.first_index, t);
+                    len += 1;
+                }
+            }
+            current = match next {
+                Some(n) => n,
+                None => loop {
+                    let popped = if deep {
+                        large.pop()
+                    } else if len > 0 {
+                        len -= 1;
+                        Some(small[len])
+                    } else {
+                        None
+                    };
+                    match popped {
+                        None => return,
+                        Some((n, t)) if t <= visit.t_max() => break n,
+                        Some(_) => {}
+                    }
+                },
+            };
+        }
+    }
+
+    #[inline(always)]
+    fn closest(&self, ray: &Ray, stats: &mut TraversalStats) -> Option<Hit> {
+        stats.rays += 1;
+        let mut visit = Closest {
+            hit: ClosestHit::new(ray),
+            time: ray.time,
+        };
+        self.traverse(ray, stats, &mut visit);
+        stats.primitive_tests += visit.hit.tests();
+        visit.hit.finish()
+    }
+
+    #[inline(always)]
+    fn any(&self, ray: &Ray, stats: &mut TraversalStats) -> bool {
+        stats.shadow_rays += 1;
+        let mut visit = Any {
+            ray: *ray,
+            tri: WatertightRay::new(ray),
+            blocked: false,
+            tests: 0,
+        };
+        self.traverse(ray, stats, &mut visit);
+        stats.primitive_tests += visit.tests;
+        stats.early_exits += u64::from(visit.blocked);
+        visit.blocked
+    }
+}
+
+/// What a traversal does at the leaves.
+trait Visit {
+    /// The current end of the ray's interval.
+    fn t_max(&self) -> f32;
+    /// Tests the primitives `first..first + count` (leaf order); `false` stops the traversal.
+    fn leaf(&mut self, bvh: &Bvh, first: usize, count: usize) -> bool;
+}
+
+/// Closest hit: every leaf the ray reaches before the closest hit so far.
+struct Closest {
+    hit: ClosestHit,
+    time: f32,
+}
+
+impl Visit for Closest {
+    #[inline(always)]
+    fn t_max(&self) -> f32 {
+        self.hit.t_max()
+    }
+
+    #[inline(always)]
+    fn leaf(&mut self, bvh: &Bvh, first: usize, count: usize) -> bool {
+        for i in first..first + count {
+            match bvh.motion.get(i) {
+                Some(&m) => self
+                    .hit
+                    .test_moved(&bvh.primitives[i], bvh.ids[i], self.time * m),
+                None => self.hit.test(&bvh.primitives[i], bvh.ids[i]),
+            };
+        }
+        true
+    }
+}
+
+/// Occlusion: stop at the first blocker.
+struct Any {
+    ray: Ray,
+    tri: WatertightRay,
+    blocked: bool,
+    tests: u64,
+}
+
+impl Visit for Any {
+    #[inline(always)]
+    fn t_max(&self) -> f32 {
+        self.ray.t_max
+    }
+
+    #[inline(always)]
+    fn leaf(&mut self, bvh: &Bvh, first: usize, count: usize) -> bool {
+        for i in first..first + count {
+            self.tests += 1;
+            let p = &bvh.primitives[i];
+            self.blocked = match bvh.motion.get(i) {
+                Some(&m) if m != Vec3::ZERO => {
+                    let moved = Ray {
+                        origin: self.ray.origin - self.ray.time * m,
+                        ..self.ray
+                    };
+                    p.intersect_t(&moved).is_some()
+                }
+                _ => match p {
+                    Primitive::Triangle(t) => self.tri.intersect(t).is_some(),
+                    other => other.intersect_t(&self.ray).is_some(),
+                },
+            };
+            if self.blocked {
+                return false;
+            }
+        }
+        true
+    }
+}
+
+impl Intersect for Bvh {
+    fn intersect(&self, ray: &Ray) -> Option<Hit> {
+        self.closest(ray, &mut TraversalStats::default())
+    }
+
+    fn occluded(&self, ray: &Ray) -> bool {
+        self.any(ray, &mut TraversalStats::default())
+    }
+
+    fn intersect_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> Option<Hit> {
+        self.closest(ray, stats)
+    }
+
+    fn occluded_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> bool {
+        self.any(ray, stats)
+    }
+}
+
+/// The conservative slab test of `strahl_geometry::Aabb::intersect_inv`, on SIMD vectors.
+struct Slab {
+    origin: Vec3A,
+    inv: Vec3A,
+    t_min: f32,
+}
+
+impl Slab {
+    #[inline(always)]
+    fn new(ray: &Ray) -> Self {
+        Self {
+            origin: ray.origin.into(),
+            inv: Vec3A::from(ray.direction).recip(),
+            t_min: ray.t_min,
+        }
+    }
+
+    /// The entry distance into `b` if the ray meets it before `t_max`.
+    #[inline(always)]
+    fn enter(&self, b: &ObvhsAabb, t_max: f32) -> Option<f32> {
+        let t0 = (b.min - self.origin) * self.inv;
+        let t1 = (b.max - self.origin) * self.inv;
+        // In a slab's boundary plane (0 · ∞ = NaN): inside that slab for every t.
+        let in_plane = t0.is_nan_mask() | t1.is_nan_mask();
+        let near = Vec3A::select(in_plane, Vec3A::NEG_INFINITY, t0.min(t1));
+        let far = Vec3A::select(
+            in_plane,
+            Vec3A::INFINITY,
+            t0.max(t1) * (1.0 + 2.0 * gamma(3)),
+        );
+        let t_near = near.max_element().max(self.t_min);
+        let t_far = far.min_element().min(t_max);
+        (t_near <= t_far).then_some(t_near)
+    }
+}
+
+/// The depth of the tree below its root.
+fn tree_depth(tree: &Bvh2) -> usize {
+    let mut max = 0;
+    let mut todo = Vec::new();
+    if let Some(root) = tree.nodes.first() {
+        if !root.is_leaf() {
+            todo.push((root.first_index as usize, 1));
+        }
+    }
+    while let Some((first, depth)) = todo.pop() {
+        max = max.max(depth);
+        for child in [first, first + 1] {
+            let n = &tree.nodes[child];
+            if !n.is_leaf() {
+                todo.push((n.first_index as usize, depth + 1));
+            }
+        }
+    }
+    max
+}
