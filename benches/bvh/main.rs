@@ -21,7 +21,7 @@ use std::fmt::Write as _;
 use std::time::Instant;
 
 use rayon::prelude::*;
-use strahl::bvh::{Bvh, Quality};
+use strahl::bvh::{Bvh, Layout, Quality};
 use strahl::geometry::{Intersect, PrimitiveList, Ray};
 use strahl::glam::Vec3;
 
@@ -182,6 +182,7 @@ fn trace_section(report: &mut Report, quick: bool) {
         let list = PrimitiveList::new(prims.clone());
         let fast = Bvh::with_quality(&prims, Quality::Fast);
         let medium = Bvh::with_quality(&prims, Quality::Medium);
+        let binary = Bvh::with_layout(&prims, Quality::Fast, Layout::Binary);
         let raw = obvhs_raw::Raw::new(&tris, obvhs::BvhBuildParams::medium_build());
         #[cfg(feature = "embree")]
         let peer = embree_peer::Peer::new(&tris);
@@ -199,6 +200,7 @@ fn trace_section(report: &mut Report, quick: bool) {
             if occl {
                 queries.push(("strahl Bvh Fast", Box::new(|r| fast.occluded(r))));
                 queries.push(("strahl Bvh Medium", Box::new(|r| medium.occluded(r))));
+                queries.push(("strahl Bvh Fast binary", Box::new(|r| binary.occluded(r))));
                 queries.push(("obvhs CwBvh (raw)", Box::new(|r| raw.cw_occluded(r))));
                 queries.push(("obvhs Bvh2 (raw)", Box::new(|r| raw.b2_occluded(r))));
             } else {
@@ -222,7 +224,7 @@ fn trace_section(report: &mut Report, quick: bool) {
             let _ = coherent;
             for threads in [1, 2] {
                 let rates = throughput(rays, &queries, threads, if quick { 3 } else { 5 });
-                let base = rates[2];
+                let base = rates[3];
                 let embree = queries
                     .iter()
                     .position(|(n, _)| *n == "Embree 3")

@@ -18,10 +18,14 @@
 //! Moving primitives (a displacement `m` over the shutter interval) are bounded by their swept
 //! boxes `B ∪ (B + m)`; the leaf test places the primitive at `p + time · m` for the ray's time.
 
-use std::time::Duration;
-
-use glam::{Vec3, Vec3A};
-use obvhs::{BvhBuildParams, aabb::Aabb as ObvhsAabb, bvh2::Bvh2};
+use glam::{UVec2, Vec3, Vec3A};
+use obvhs::{
+    BvhBuildParams,
+    aabb::Aabb as ObvhsAabb,
+    bvh2::{Bvh2, leaf_collapser::collapse, reinsertion::ReinsertionOptimizer},
+    cwbvh::{CwBvh, bvh2_to_cwbvh::bvh2_to_cwbvh},
+    ploc::PlocBuilder,
+};
 use strahl_geometry::{
     Aabb, ClosestHit, Hit, Intersect, Primitive, Ray, TraversalStats, WatertightRay, gamma,
 };
@@ -70,8 +74,37 @@ impl Quality {
     }
 }
 
+/// The node layout a [`Bvh`] is traversed in.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum Layout {
+    /// obvhs's compressed 8-wide nodes (Ylitie, Karras and Laine 2017), traversed by obvhs's
+    /// SIMD node test with strahl's leaf test. The faster layout (see the `bvh` benchmark).
+    #[default]
+    Wide,
+    /// Binary nodes traversed front to back by strahl's own loop with the conservative slab
+    /// test; used when a tree is too deep for the wide traversal's fixed stack.
+    Binary,
+}
+
 /// Depth up to which the traversal stack lives on the machine stack.
 const STACK: usize = 64;
+
+#[derive(Clone)]
+enum Tree {
+    Binary(Bvh2),
+    Wide(CwBvh),
+}
+
+/// The wide traversal's stack holds 32 node groups; binary trees up to this depth convert to
+/// 8-wide trees well within it (each wide level covers about three binary ones).
+const WIDE_MAX_BINARY_DEPTH: usize = 60;
+
+/// The relative padding of primitive boxes, 2⁻¹⁶.
+const BOX_PAD: f32 = 1.0 / 65536.0;
+
+/// The wide traversal clamps its interval start to 10⁻⁴ (absolute, in units of the direction):
+/// its rays start this much earlier, and it sees every `t` shifted by as much.
+const WIDE_SHIFT: f32 = 1e-3;
 
 /// A bounding volume hierarchy over [`Primitive`]s, optionally moving.
 ///
@@ -95,7 +128,7 @@ const STACK: usize = 64;
 /// ```
 #[derive(Clone)]
 pub struct Bvh {
-    tree: Bvh2,
+    tree: Tree,
     /// The primitives in leaf order: a leaf's range indexes this directly.
     primitives: Vec<Primitive>,
     /// The caller's index of each primitive, in leaf order.
@@ -139,6 +172,15 @@ impl Bvh {
         Self::build(primitives, &[], quality)
     }
 
+    /// A BVH over `primitives` built with the given effort, in the given node layout.
+    ///
+    /// # Panics
+    /// If there are more than `u32::MAX` primitives.
+    #[must_use]
+    pub fn with_layout(primitives: &[Primitive], quality: Quality, layout: Layout) -> Self {
+        Self::build_in(primitives, &[], quality, layout)
+    }
+
     /// A BVH over primitives that move: primitive `i` is displaced by `time · motion[i]` at a
     /// ray's `time` ∈ [0, 1]. Primitives with a non-finite motion are left out.
     ///
@@ -155,6 +197,15 @@ impl Bvh {
     }
 
     fn build(primitives: &[Primitive], motion: &[Vec3], quality: Quality) -> Self {
+        Self::build_in(primitives, motion, quality, Layout::default())
+    }
+
+    fn build_in(
+        primitives: &[Primitive],
+        motion: &[Vec3],
+        quality: Quality,
+        layout: Layout,
+    ) -> Self {
         assert!(
             u32::try_from(primitives.len()).is_ok(),
             "at most u32::MAX primitives"
@@ -177,36 +228,29 @@ impl Bvh {
         let boxes: Vec<ObvhsAabb> = keep
             .iter()
             .map(|&i| {
+                // Padded by 2⁻¹⁶ of its magnitude, so that no geometry lies in a face plane of
+                // a node box and a ray parallel to a slab stays inside it over t ≤ 128·m (the
+                // wide traversal's node test clamps 1/d to 2²³; see `traverse_wide`).
                 let b = swept(i);
-                ObvhsAabb::new(b.min.into(), b.max.into())
+                let m = b.min.abs().max(b.max.abs()).max_element();
+                let pad = Vec3::splat((m * BOX_PAD).max(f32::MIN_POSITIVE));
+                ObvhsAabb::new((b.min - pad).into(), (b.max + pad).into())
             })
             .collect();
         let aabb = keep.iter().fold(Aabb::EMPTY, |a, &i| a.union(swept(i)));
-        let tree = if boxes.is_empty() {
-            Bvh2::default()
-        } else {
-            obvhs::bvh2::builder::build_bvh2(&boxes, quality.params(), &mut Duration::default())
+        let (tree, depth) = build_tree(&boxes, quality.params(), layout);
+        let indices = match &tree {
+            Tree::Binary(t) => &t.primitive_indices,
+            Tree::Wide(t) => &t.primitive_indices,
         };
         let order = |k: &u32| keep[*k as usize];
-        let primitives_laid = tree
-            .primitive_indices
-            .iter()
-            .map(|k| primitives[order(k)])
-            .collect();
-        let ids = tree
-            .primitive_indices
-            .iter()
-            .map(|k| order(k) as u32)
-            .collect();
+        let primitives_laid = indices.iter().map(|k| primitives[order(k)]).collect();
+        let ids = indices.iter().map(|k| order(k) as u32).collect();
         let motion = if moving {
-            tree.primitive_indices
-                .iter()
-                .map(|k| motion[order(k)])
-                .collect()
+            indices.iter().map(|k| motion[order(k)]).collect()
         } else {
             Vec::new()
         };
-        let depth = tree_depth(&tree);
         Self {
             tree,
             primitives: primitives_laid,
@@ -236,13 +280,25 @@ impl Bvh {
         self.aabb
     }
 
-    /// The number of nodes, leaves included.
+    /// The number of nodes (binary layout: leaves included; wide layout: 8-wide nodes).
     #[must_use]
     pub fn node_count(&self) -> usize {
-        self.tree.nodes.len()
+        match &self.tree {
+            Tree::Binary(t) => t.nodes.len(),
+            Tree::Wide(t) => t.nodes.len(),
+        }
     }
 
-    /// The number of levels below the root (0 for a single leaf or an empty tree).
+    /// The node layout the tree is traversed in.
+    #[must_use]
+    pub fn layout(&self) -> Layout {
+        match self.tree {
+            Tree::Binary(_) => Layout::Binary,
+            Tree::Wide(_) => Layout::Wide,
+        }
+    }
+
+    /// The number of binary levels below the root (0 for a single leaf or an empty tree).
     #[must_use]
     pub fn depth(&self) -> usize {
         self.depth
@@ -258,7 +314,71 @@ impl Bvh {
     /// returns `false` to stop; `visit.t_max()` is the current end of the ray's interval.
     #[inline(always)]
     fn traverse(&self, ray: &Ray, stats: &mut TraversalStats, visit: &mut impl Visit) {
-        let nodes = &self.tree.nodes;
+        match &self.tree {
+            Tree::Binary(tree) => self.traverse_binary(tree, ray, stats, visit),
+            Tree::Wide(tree) => self.traverse_wide(tree, ray, stats, visit),
+        }
+    }
+
+    /// obvhs's 8-wide traversal (its `traverse!` macro) with strahl's leaves. The ray starts
+    /// [`WIDE_SHIFT`] earlier than the caller's, so that the macro's 10⁻⁴ clamp of the interval
+    /// start removes nothing in front of the caller's origin; the leaves test the caller's ray.
+    /// obvhs replaces direction components below 2⁻²³ by ±2⁻²³ (finite reciprocals for its
+    /// node test); a ray parallel to a slab then seems to leave it after `pad / 2⁻²³` =
+    /// 128·m, far beyond the scene for rays of unit length, and nodes are conservative for
+    /// the caller's ray up to that distance thanks to the primitive boxes' padding.
+    #[inline(always)]
+    fn traverse_wide(
+        &self,
+        tree: &CwBvh,
+        ray: &Ray,
+        stats: &mut TraversalStats,
+        visit: &mut impl Visit,
+    ) {
+        if tree.nodes.is_empty() {
+            return;
+        }
+        let shifted = |t: f32| (t + WIDE_SHIFT) * (1.0 + 4.0 * f32::EPSILON);
+        let origin = Vec3A::from(ray.origin) - WIDE_SHIFT * Vec3A::from(ray.direction);
+        let mut wide_ray =
+            obvhs::ray::Ray::new(origin, ray.direction.into(), 0.0, shifted(visit.t_max()));
+        let mut state = tree.new_traversal(wide_ray.direction);
+        let mut node;
+        let mut visits = 0u64;
+        let mut stop = false;
+        obvhs::traverse!(
+            tree,
+            node,
+            state,
+            {
+                visits += 1;
+                node.intersect_ray(&wide_ray, state.oct_inv4)
+            },
+            {
+                let i = state.primitive_id as usize;
+                if !stop {
+                    stop = !visit.leaf(self, i, 1);
+                    wide_ray.tmax = shifted(visit.t_max());
+                }
+                if stop {
+                    state.primitive_group.y = 0;
+                    state.current_group.y = 0;
+                    state.stack.clear();
+                }
+            }
+        );
+        stats.node_visits += visits;
+    }
+
+    #[inline(always)]
+    fn traverse_binary(
+        &self,
+        tree: &Bvh2,
+        ray: &Ray,
+        stats: &mut TraversalStats,
+        visit: &mut impl Visit,
+    ) {
+        let nodes = &tree.nodes;
         if nodes.is_empty() {
             return;
         }
@@ -484,6 +604,38 @@ impl Slab {
         let t_far = far.min_element().min(t_max);
         (t_near <= t_far).then_some(t_near)
     }
+}
+
+/// Builds the tree over `boxes` (PLOC and reinsertion), in `layout` if its depth allows.
+fn build_tree(boxes: &[ObvhsAabb], p: BvhBuildParams, layout: Layout) -> (Tree, usize) {
+    if boxes.is_empty() {
+        return (Tree::Binary(Bvh2::default()), 0);
+    }
+    let indices = (0..boxes.len() as u32).collect();
+    let mut bvh2 = PlocBuilder::with_capacity(boxes.len()).build(
+        p.ploc_search_distance,
+        boxes,
+        indices,
+        p.sort_precision,
+        p.search_depth_threshold,
+    );
+    let mut reinsertion = ReinsertionOptimizer::default();
+    reinsertion.run(&mut bvh2, p.reinsertion_batch_ratio, None);
+    let depth = tree_depth(&bvh2);
+    if layout == Layout::Wide && depth <= WIDE_MAX_BINARY_DEPTH {
+        let wide = bvh2_to_cwbvh(&bvh2, p.max_prims_per_leaf.clamp(1, 3), true, false);
+        return (Tree::Wide(wide), depth);
+    }
+    // As obvhs's `build_bvh2`: SAH leaf collapse and a second reinsertion pass.
+    collapse(
+        &mut bvh2,
+        p.max_prims_per_leaf.clamp(1, 255),
+        p.collapse_traversal_cost,
+    );
+    let ratio = p.reinsertion_batch_ratio * p.post_collapse_reinsertion_batch_ratio_multiplier;
+    reinsertion.run(&mut bvh2, ratio, None);
+    let depth = tree_depth(&bvh2);
+    (Tree::Binary(bvh2), depth)
 }
 
 /// The depth of the tree below its root.

@@ -17,5 +17,5 @@ mod auto;
 mod bvh;
 
 pub use auto::{Accelerator, BRUTE_FORCE_MAX_PRIMITIVES};
-pub use bvh::{Bvh, Quality};
+pub use bvh::{Bvh, Layout, Quality};
 pub use strahl_geometry::TraversalStats;

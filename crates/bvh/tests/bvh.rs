@@ -3,7 +3,7 @@
 //! with every build quality, and for moving primitives.
 
 use glam::Vec3;
-use strahl_bvh::{Accelerator, BRUTE_FORCE_MAX_PRIMITIVES, Bvh, Quality};
+use strahl_bvh::{Accelerator, BRUTE_FORCE_MAX_PRIMITIVES, Bvh, Layout, Quality};
 use strahl_geometry::{
     Disk, Hit, Intersect, Primitive, PrimitiveList, Quad, Ray, Sphere, TraversalStats, Triangle,
 };
@@ -95,18 +95,21 @@ fn same(a: Option<Hit>, b: Option<Hit>, prims: &[Primitive], r: &Ray) -> bool {
 
 fn check(prims: &[Primitive], rays: &[Ray], what: &str) {
     let list = PrimitiveList::new(prims.to_vec());
-    for quality in Quality::ALL {
-        let bvh = Bvh::with_quality(prims, quality);
+    for (quality, layout) in Quality::ALL
+        .into_iter()
+        .flat_map(|q| [(q, Layout::Wide), (q, Layout::Binary)])
+    {
+        let bvh = Bvh::with_layout(prims, quality, layout);
         for r in rays {
             let (want, got) = (list.intersect(r), bvh.intersect(r));
             assert!(
                 same(want, got, prims, r),
-                "{what} {quality:?}: {r:?}: {want:?} vs {got:?}"
+                "{what} {quality:?} {layout:?}: {r:?}: {want:?} vs {got:?}"
             );
             assert_eq!(
                 list.occluded(r),
                 bvh.occluded(r),
-                "{what} {quality:?}: {r:?}"
+                "{what} {quality:?} {layout:?}: {r:?}"
             );
         }
     }
@@ -231,11 +234,13 @@ fn rays_in_box_face_planes_are_not_lost() {
         );
     }
     let list = PrimitiveList::new(prims.clone());
-    let bvh = Bvh::new(&prims);
-    for z in [0.0, 0.25, 0.5, 1.0] {
-        let r = Ray::new(Vec3::new(-1.0, 0.0, z), Vec3::X);
-        assert!(list.intersect(&r).is_some());
-        assert_eq!(list.intersect(&r), bvh.intersect(&r), "{r:?}");
+    for layout in [Layout::Wide, Layout::Binary] {
+        let bvh = Bvh::with_layout(&prims, Quality::default(), layout);
+        for z in [0.0, 0.25, 0.5, 1.0] {
+            let r = Ray::new(Vec3::new(-1.0, 0.0, z), Vec3::X);
+            assert!(list.intersect(&r).is_some());
+            assert_eq!(list.intersect(&r), bvh.intersect(&r), "{layout:?} {r:?}");
+        }
     }
 }
 
