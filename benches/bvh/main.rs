@@ -209,6 +209,10 @@ fn trace_section(report: &mut Report, quick: bool) {
                     "strahl Bvh Medium",
                     Box::new(|r| medium.intersect(r).is_some()),
                 ));
+                queries.push((
+                    "strahl Bvh Fast binary",
+                    Box::new(|r| binary.intersect(r).is_some()),
+                ));
                 queries.push(("obvhs CwBvh (raw)", Box::new(|r| raw.cw_closest(r))));
                 queries.push(("obvhs Bvh2 (raw)", Box::new(|r| raw.b2_closest(r))));
             }
@@ -224,7 +228,10 @@ fn trace_section(report: &mut Report, quick: bool) {
             let _ = coherent;
             for threads in [1, 2] {
                 let rates = throughput(rays, &queries, threads, if quick { 3 } else { 5 });
-                let base = rates[3];
+                let base = rates[queries
+                    .iter()
+                    .position(|(n, _)| *n == "obvhs CwBvh (raw)")
+                    .unwrap()];
                 let embree = queries
                     .iter()
                     .position(|(n, _)| *n == "Embree 3")

@@ -8,9 +8,12 @@ use crate::{Bvh, Quality};
 /// Up to this many primitives brute force answers queries faster than a BVH, so
 /// [`Accelerator::new`] uses it ("skip what a scene does not need").
 ///
-/// Measured by the `bvh` benchmark (`cargo bench --bench bvh -- crossover`): closest-hit rays
-/// through random triangle soups of 1 to 256 triangles, brute force against a BVH.
-pub const BRUTE_FORCE_MAX_PRIMITIVES: usize = 16;
+/// Measured by the `bvh` benchmark (`cargo bench --bench bvh -- crossover`): camera rays
+/// through random triangle soups, 1 thread, medians of 4 scenes × 5 rounds. Brute force was
+/// 2.2× the BVH's rate at 1 triangle, 1.05× at 4, 0.62× at 8 and 0.06× at 256: the crossover
+/// lies between 4 and 8 (the 8-wide BVH costs one node test where brute force tests every
+/// triangle).
+pub const BRUTE_FORCE_MAX_PRIMITIVES: usize = 4;
 
 /// The geometry of a scene behind one [`Intersect`]: brute force for a handful of primitives,
 /// a [`Bvh`] otherwise.

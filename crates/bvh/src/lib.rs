@@ -8,14 +8,21 @@
 //! - [`Bvh`]: a bounding volume hierarchy built by obvhs (PLOC) and traversed front to back,
 //!   with moving primitives bounded by swept boxes;
 //! - [`Accelerator`]: the scene-level choice between brute force and a BVH, by a measured
-//!   primitive count.
+//!   primitive count;
+//! - [`Octree`]: the lecture's example of a spatial hierarchy, for comparison;
+//! - [`LightBuffer`] (Haines and Greenberg 1986): per point light, a direction cube whose
+//!   cells list the primitives that can block a shadow ray in that direction.
 //!
 //! Brute force itself is [`PrimitiveList`](strahl_geometry::PrimitiveList) in
 //! `strahl-geometry`. obvhs types never appear in this crate's API.
 
 mod auto;
 mod bvh;
+mod light_buffer;
+mod octree;
 
 pub use auto::{Accelerator, BRUTE_FORCE_MAX_PRIMITIVES};
 pub use bvh::{Bvh, Layout, Quality};
+pub use light_buffer::LightBuffer;
+pub use octree::{Octree, OctreeParams};
 pub use strahl_geometry::TraversalStats;

@@ -2,7 +2,8 @@
 //!
 //! The ray meets the disk's plane at `t = ((c − o) · n) / (d · n)`; the hit counts when the
 //! point lies within the radius, `|o + t d − c|² ≤ r²`, which is evaluated as
-//! `|(o − c) + t d|²` so that a far-away origin does not swamp the offset.
+//! `|((o − c) + t d) / r|² ≤ 1` so that a far-away origin does not swamp the offset and tiny or
+//! huge disks neither underflow nor overflow.
 
 use std::f32::consts::PI;
 
@@ -50,9 +51,11 @@ impl Disk {
         if !ray.contains(t) {
             return None;
         }
-        let r2 = (oc + t * ray.direction).length_squared();
+        // In units of the radius, so that tiny disks do not underflow to r² = 0 (at 10⁻³⁰ every
+        // ray hit) and huge ones do not overflow.
+        let r2 = ((oc + t * ray.direction) / self.radius).length_squared();
         // Written so that a NaN also misses.
-        if r2.is_nan() || r2 > self.radius * self.radius {
+        if r2.is_nan() || r2 > 1.0 {
             return None;
         }
         Some(t)
