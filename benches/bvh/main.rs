@@ -1,10 +1,11 @@
 //! The BVH benchmark: build times, closest-hit and shadow-ray throughput for coherent and
 //! incoherent rays on 1 and 2 threads, the same rays through raw obvhs (so the wrapper's overhead
-//! is a ratio) and through Embree 3 (with `--features embree`), and brute force against a BVH
-//! across primitive counts (the crossover behind `BRUTE_FORCE_MAX_PRIMITIVES`).
+//! is a ratio) and through Embree 3 (with `--features embree`), brute force against a BVH
+//! across primitive counts (the crossover behind `BRUTE_FORCE_MAX_PRIMITIVES`), and the Light
+//! Buffer against the BVH for shadow rays.
 //!
 //! ```text
-//! cargo bench --bench bvh [--features embree] -- [--quick] [build] [trace] [crossover]
+//! cargo bench --bench bvh [--features embree] -- [--quick] [build] [trace] [crossover] [lightbuffer]
 //! ```
 //!
 //! Every case runs its competitors interleaved, round after round, and reports medians, so
@@ -21,7 +22,7 @@ use std::fmt::Write as _;
 use std::time::Instant;
 
 use rayon::prelude::*;
-use strahl::bvh::{Bvh, Layout, Quality};
+use strahl::bvh::{Bvh, Layout, LightBuffer, Quality};
 use strahl::geometry::{Intersect, PrimitiveList, Ray};
 use strahl::glam::Vec3;
 
@@ -135,7 +136,9 @@ fn build_section(report: &mut Report, quick: bool) {
                 });
                 #[cfg(feature = "embree")]
                 time("Embree 3 medium".into(), &|| {
-                    drop(embree_peer::Peer::new(&tris))
+                    // The peer leaks its device and scene (they borrow each other); a few
+                    // builds' worth of memory for the run.
+                    let _peer = embree_peer::Peer::new(&tris);
                 });
             }
             for (label, t) in rows {
@@ -293,6 +296,65 @@ fn crossover_section(report: &mut Report, quick: bool) {
     }
 }
 
+fn light_buffer_section(report: &mut Report, quick: bool) {
+    let res = if quick { 256 } else { 512 };
+    let mut cases = vec![(
+        "cornell-box".to_string(),
+        scenes::cornell_box(),
+        Vec3::new(278.0, 273.0, -800.0),
+        Vec3::new(278.0, 273.0, 0.0),
+        Vec3::new(278.0, 540.0, 280.0),
+    )];
+    let n = if quick { 224 } else { 708 };
+    let tris = scenes::sphere(n);
+    cases.push((
+        format!("sphere ({} tris)", tris.len()),
+        tris,
+        Vec3::new(0.3, 0.4, -3.0),
+        Vec3::ZERO,
+        Vec3::new(2.0, 3.0, -2.0),
+    ));
+    for (name, tris, eye, target, light) in cases {
+        let prims = scenes::primitives(&tris);
+        let list = PrimitiveList::new(prims.clone());
+        let bvh = Bvh::new(&prims);
+        let primary = scenes::camera_rays(eye, target, res);
+        let shadow = scenes::shadow_rays(&list, &bvh, &primary, light);
+        for resolution in [8, 32, 128] {
+            let start = Instant::now();
+            let lb = LightBuffer::new(prims.clone(), &[light], resolution);
+            let build = start.elapsed().as_secs_f64() * 1e3;
+            let mut queries: Vec<(&str, Query<'_>)> = vec![
+                ("strahl Bvh", Box::new(|r| bvh.occluded(r))),
+                ("Light Buffer", Box::new(|r| lb.occluded(0, r))),
+            ];
+            if tris.len() < 100 {
+                queries.push(("brute force", Box::new(|r| list.occluded(r))));
+            }
+            let rates = throughput(&shadow, &queries, 1, if quick { 3 } else { 5 });
+            let case = format!("{name}, {resolution}² cells per face");
+            report.row(
+                "light buffer",
+                &case,
+                "Light Buffer build",
+                build,
+                "ms",
+                &format!("{} references", lb.references()),
+            );
+            for ((label, _), rate) in queries.iter().zip(&rates) {
+                report.row(
+                    "light buffer",
+                    &case,
+                    &format!("shadow rays, {label}, 1 thread"),
+                    *rate,
+                    "Mrays/s",
+                    &format!("{:.2}× the BVH", rate / rates[0]),
+                );
+            }
+        }
+    }
+}
+
 fn main() {
     let args: Vec<String> = std::env::args()
         .skip(1)
@@ -317,6 +379,9 @@ fn main() {
     }
     if run("crossover") {
         crossover_section(&mut report, quick);
+    }
+    if run("lightbuffer") {
+        light_buffer_section(&mut report, quick);
     }
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
     std::fs::create_dir_all(dir).unwrap();

@@ -104,7 +104,7 @@ const BOX_PAD: f32 = 1.0 / 65536.0;
 
 /// The wide traversal clamps its interval start to 10⁻⁴ (absolute, in units of the direction):
 /// its rays start this much earlier, and it sees every `t` shifted by as much.
-const WIDE_SHIFT: f32 = 1e-3;
+const WIDE_SHIFT: f32 = 2e-4;
 
 /// A bounding volume hierarchy over [`Primitive`]s, optionally moving.
 ///
