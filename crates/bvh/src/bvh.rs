@@ -539,10 +539,7 @@ impl Visit for Any {
                     };
                     p.intersect_t(&moved).is_some()
                 }
-                _ => match p {
-                    Primitive::Triangle(t) => self.tri.intersect(t).is_some(),
-                    other => other.intersect_t(&self.ray).is_some(),
-                },
+                _ => p.occludes(&self.ray, &self.tri),
             };
             if self.blocked {
                 return false;

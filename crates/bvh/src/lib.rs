@@ -18,6 +18,7 @@
 
 mod auto;
 mod bvh;
+mod counter;
 mod light_buffer;
 mod octree;
 

@@ -40,6 +40,8 @@
 use glam::{DVec2, DVec3, Vec3};
 use strahl_geometry::{Primitive, Ray, TraversalStats, WatertightRay};
 
+use crate::counter::{Counter, NoCount};
+
 /// A Light Buffer: one direction cube per point light, whose cells list the primitives that
 /// can block a shadow ray in their directions, nearest first.
 ///
@@ -256,7 +258,7 @@ impl LightBuffer {
                 break;
             }
             tests += 1;
-            if blocks(&self.primitives[self.items[k] as usize], ray, &tri) {
+            if self.primitives[self.items[k] as usize].occludes(ray, &tri) {
                 c.tests(tests);
                 if k + 1 < end {
                     c.early();
@@ -290,7 +292,7 @@ impl LightBuffer {
     fn brute<C: Counter>(&self, ray: &Ray, c: &mut C) -> bool {
         let tri = WatertightRay::new(ray);
         for (i, p) in self.primitives.iter().enumerate() {
-            if blocks(p, ray, &tri) {
+            if p.occludes(ray, &tri) {
                 c.tests(i as u64 + 1);
                 if i + 1 < self.primitives.len() {
                     c.early();
@@ -300,48 +302,6 @@ impl LightBuffer {
         }
         c.tests(self.primitives.len() as u64);
         false
-    }
-}
-
-/// The brute-force occlusion test of one primitive.
-#[inline]
-fn blocks(p: &Primitive, ray: &Ray, tri: &WatertightRay) -> bool {
-    match p {
-        Primitive::Triangle(t) => tri.intersect(t).is_some(),
-        other => other.intersect_t(ray).is_some(),
-    }
-}
-
-/// What a query counts; the uncounted instance [`NoCount`] compiles to nothing.
-trait Counter {
-    fn visit(&mut self);
-    fn tests(&mut self, n: u64);
-    fn early(&mut self);
-}
-
-struct NoCount;
-
-impl Counter for NoCount {
-    #[inline(always)]
-    fn visit(&mut self) {}
-    #[inline(always)]
-    fn tests(&mut self, _: u64) {}
-    #[inline(always)]
-    fn early(&mut self) {}
-}
-
-impl Counter for TraversalStats {
-    #[inline(always)]
-    fn visit(&mut self) {
-        self.node_visits += 1;
-    }
-    #[inline(always)]
-    fn tests(&mut self, n: u64) {
-        self.primitive_tests += n;
-    }
-    #[inline(always)]
-    fn early(&mut self) {
-        self.early_exits += 1;
     }
 }
 

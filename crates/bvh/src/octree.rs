@@ -41,6 +41,8 @@ use strahl_geometry::{
     Aabb, ClosestHit, Hit, Intersect, Primitive, Ray, TraversalStats, WatertightRay,
 };
 
+use crate::counter::{Counter, NoCount};
+
 /// Build parameters of an [`Octree`].
 ///
 /// ```
@@ -271,11 +273,7 @@ impl Octree {
             let list = &self.refs[node.first as usize..(node.first + node.count) as usize];
             for (k, &i) in list.iter().enumerate() {
                 tests += 1;
-                let blocked = match &self.primitives[i as usize] {
-                    Primitive::Triangle(t) => tri.intersect(t).is_some(),
-                    other => other.intersect_t(ray).is_some(),
-                };
-                if blocked {
+                if self.primitives[i as usize].occludes(ray, &tri) {
                     c.tests(tests);
                     if k + 1 < list.len() || !stack.is_empty() {
                         c.early();
@@ -343,39 +341,6 @@ impl Intersect for Octree {
     fn occluded_counted(&self, ray: &Ray, stats: &mut TraversalStats) -> bool {
         stats.shadow_rays += 1;
         self.any(ray, stats)
-    }
-}
-
-/// What a traversal counts; the uncounted instance [`NoCount`] compiles to nothing.
-trait Counter {
-    fn visit(&mut self);
-    fn tests(&mut self, n: u64);
-    fn early(&mut self);
-}
-
-struct NoCount;
-
-impl Counter for NoCount {
-    #[inline(always)]
-    fn visit(&mut self) {}
-    #[inline(always)]
-    fn tests(&mut self, _: u64) {}
-    #[inline(always)]
-    fn early(&mut self) {}
-}
-
-impl Counter for TraversalStats {
-    #[inline(always)]
-    fn visit(&mut self) {
-        self.node_visits += 1;
-    }
-    #[inline(always)]
-    fn tests(&mut self, n: u64) {
-        self.primitive_tests += n;
-    }
-    #[inline(always)]
-    fn early(&mut self) {
-        self.early_exits += 1;
     }
 }
 

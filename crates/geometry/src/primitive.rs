@@ -70,6 +70,17 @@ impl Primitive {
         }
     }
 
+    /// Whether the shape blocks `ray` (any hit in its interval): the occlusion test of every
+    /// structure. `prepared` is `WatertightRay::new(ray)`, made once per ray.
+    #[inline]
+    #[must_use]
+    pub fn occludes(&self, ray: &Ray, prepared: &WatertightRay) -> bool {
+        match self {
+            Self::Triangle(t) => prepared.intersect(t).is_some(),
+            other => other.intersect_t(ray).is_some(),
+        }
+    }
+
     /// The same shape moved by `offset`.
     #[inline]
     #[must_use]
@@ -265,10 +276,7 @@ impl Intersect for PrimitiveList {
         stats.shadow_rays += 1;
         let tri_ray = WatertightRay::new(ray);
         for (i, p) in self.primitives.iter().enumerate() {
-            let blocked = match p {
-                Primitive::Triangle(t) => tri_ray.intersect(t).is_some(),
-                other => other.intersect_t(ray).is_some(),
-            };
+            let blocked = p.occludes(ray, &tri_ray);
             if blocked {
                 stats.primitive_tests += i as u64 + 1;
                 stats.early_exits += u64::from(i + 1 < self.primitives.len());
