@@ -1,4 +1,9 @@
-//! Scene files (TOML, OBJ/MTL, glTF) and image files (EXR, PNG) for strahl.
+//! Scene files and images for strahl.
 //!
-//! This crate is a placeholder in the workspace's dependency graph: it compiles and holds no API
-//! yet. The issue "Scene model, scene files, film" fills it; see `ARCHITECTURE.md` for where it sits.
+//! - [`load_scene`]: a TOML scene ([`toml_scene`], the format of `docs/scene-format.md`), an
+//!   OBJ file with its MTL, or a glTF 2.0 file, by extension;
+//! - errors arranged by who is at fault: [`LoadError`].
+
+mod error;
+
+pub use error::{LoadError, MAX_FILE_BYTES};

@@ -1,0 +1,273 @@
+//! The camera: a pinhole or a thin lens, with a shutter interval.
+//!
+//! Right-handed: with the view direction `w = normalize(look_at − position)`, image right is
+//! `r = normalize(w × up)` and image up `u = r × w`. Pixel (0, 0) is the top-left pixel; the
+//! film position `(x, y) = (i + s, j + t)`, `s, t ∈ [0, 1)`, of column i, row j maps to
+//!
+//! ```text
+//! sx = (2x / W − 1) · tan(fov / 2) · W / H,   sy = (1 − 2y / H) · tan(fov / 2)
+//! d  = normalize(w + sx · r + sy · u)
+//! ```
+//!
+//! (the Cornell box data's convention). A pinhole ray starts at `position` along `d`. A thin
+//! lens of radius `a` focused at distance `f` along `w` (Cook, Porter and Carpenter 1984; Kolb
+//! et al. 1995) traces from the lens point `q = position + a (ξₓ r + ξ_y u)`, ξ uniform on the
+//! unit disk, toward `p = position + d · f / (d · w)` on the plane of focus. A pixel's value is
+//! the box-filtered mean radiance over its square (and the lens and the shutter).
+
+use glam::{Vec2, Vec3};
+use strahl_geometry::{Aabb, Ray};
+use strahl_sampling::warp::square_to_disk_concentric;
+
+use crate::SceneError;
+use crate::error::finite3;
+
+/// The largest image side accepted, and the largest pixel count.
+pub const MAX_RESOLUTION: u32 = 1 << 16;
+/// The largest number of pixels accepted (2²⁸, 1 GiB of f32 RGB).
+pub const MAX_PIXELS: u64 = 1 << 28;
+
+/// A pinhole or thin-lens camera.
+///
+/// ```
+/// use strahl_scene::Camera;
+/// use glam::{Vec2, Vec3};
+///
+/// let cam = Camera::new(Vec3::new(0.0, 0.0, -5.0), Vec3::ZERO, Vec3::Y, 40.0, [64, 64]);
+/// let centre = cam.ray(Vec2::new(32.0, 32.0), Vec2::ZERO, 0.0);
+/// assert!((centre.direction - Vec3::Z).length() < 1e-6);
+/// // Image right is world −x for a camera looking along +z with +y up.
+/// assert!(cam.ray(Vec2::new(63.0, 32.0), Vec2::ZERO, 0.0).direction.x < 0.0);
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Camera {
+    /// The eye point (the lens centre).
+    pub position: Vec3,
+    /// A point on the optical axis.
+    pub look_at: Vec3,
+    /// The up direction (need not be orthogonal to the view direction).
+    pub up: Vec3,
+    /// The full vertical field of view in degrees, in (0, 180).
+    pub vertical_fov_degrees: f32,
+    /// Image width and height in pixels.
+    pub resolution: [u32; 2],
+    /// Thin-lens aperture radius; 0 is a pinhole.
+    pub aperture_radius: f32,
+    /// Distance of the plane in focus along the view direction (used when the aperture is > 0).
+    pub focus_distance: f32,
+    /// The interval `[open, close]` over which a ray's time is spread.
+    pub shutter: [f32; 2],
+}
+
+impl Camera {
+    /// A pinhole camera with the shutter at [0, 0].
+    #[must_use]
+    pub fn new(
+        position: Vec3,
+        look_at: Vec3,
+        up: Vec3,
+        vertical_fov_degrees: f32,
+        resolution: [u32; 2],
+    ) -> Self {
+        Self {
+            position,
+            look_at,
+            up,
+            vertical_fov_degrees,
+            resolution,
+            aperture_radius: 0.0,
+            focus_distance: 0.0,
+            shutter: [0.0, 0.0],
+        }
+    }
+
+    /// A pinhole camera that frames `bounds` for scenes that come without one (OBJ, glTF):
+    /// from the front (glTF's convention: the asset faces +z, so the eye is on +z looking
+    /// toward −z), +y up, a 40° vertical field of view, at the distance where the bounding
+    /// sphere fills the smaller of the two fields of view.
+    ///
+    /// # Panics
+    /// If `bounds` is empty.
+    #[must_use]
+    pub fn framing(bounds: Aabb, resolution: [u32; 2]) -> Self {
+        assert!(!bounds.is_empty(), "Camera::framing needs a non-empty box");
+        let fov = 40.0_f32;
+        let center = bounds.center();
+        let radius = (0.5 * bounds.extent().length()).max(f32::MIN_POSITIVE);
+        let aspect = resolution[0] as f32 / resolution[1].max(1) as f32;
+        let half = (fov.to_radians() * 0.5).tan();
+        let half_min = half.min(half * aspect).atan();
+        let distance = radius / half_min.sin();
+        Self::new(
+            center + Vec3::Z * distance,
+            center,
+            Vec3::Y,
+            fov,
+            resolution,
+        )
+    }
+
+    /// The same camera with a thin lens of `aperture_radius`, focused at `focus_distance`.
+    #[must_use]
+    pub fn with_thin_lens(self, aperture_radius: f32, focus_distance: f32) -> Self {
+        Self {
+            aperture_radius,
+            focus_distance,
+            ..self
+        }
+    }
+
+    /// The same camera with the shutter open over `[open, close]`.
+    #[must_use]
+    pub fn with_shutter(self, open: f32, close: f32) -> Self {
+        Self {
+            shutter: [open, close],
+            ..self
+        }
+    }
+
+    /// The same camera at another resolution.
+    #[must_use]
+    pub fn with_resolution(self, width: u32, height: u32) -> Self {
+        Self {
+            resolution: [width, height],
+            ..self
+        }
+    }
+
+    /// Image width in pixels.
+    #[must_use]
+    pub fn width(&self) -> u32 {
+        self.resolution[0]
+    }
+
+    /// Image height in pixels.
+    #[must_use]
+    pub fn height(&self) -> u32 {
+        self.resolution[1]
+    }
+
+    /// Whether the camera has a lens to sample (aperture > 0).
+    #[must_use]
+    pub fn is_thin_lens(&self) -> bool {
+        self.aperture_radius > 0.0
+    }
+
+    /// The orthonormal frame `(right, up, view)` of the image.
+    #[must_use]
+    pub fn frame(&self) -> (Vec3, Vec3, Vec3) {
+        let w = (self.look_at - self.position).normalize_or(Vec3::Z);
+        let r = w.cross(self.up).normalize_or(Vec3::X);
+        (r, r.cross(w), w)
+    }
+
+    /// The primary ray through film position `film` (pixel coordinates, (0, 0) the top-left
+    /// corner of the image, x right, y down), lens sample `lens` ∈ [0, 1)² (ignored for a
+    /// pinhole) and shutter sample `time` ∈ [0, 1) (the ray's time is that fraction of the
+    /// shutter interval, see [`Ray::time`]). The direction has unit length.
+    #[must_use]
+    pub fn ray(&self, film: Vec2, lens: Vec2, time: f32) -> Ray {
+        let (r, u, w) = self.frame();
+        let (width, height) = (self.width() as f32, self.height() as f32);
+        let tan = (self.vertical_fov_degrees.to_radians() * 0.5).tan();
+        let sx = (2.0 * film.x / width - 1.0) * tan * (width / height);
+        let sy = (1.0 - 2.0 * film.y / height) * tan;
+        let d = (w + sx * r + sy * u).normalize();
+        if !self.is_thin_lens() {
+            return Ray::new(self.position, d).with_time(time);
+        }
+        let focus = self.position + d * (self.focus_distance / d.dot(w));
+        let disk = square_to_disk_concentric(lens) * self.aperture_radius;
+        let origin = self.position + disk.x * r + disk.y * u;
+        Ray::new(origin, (focus - origin).normalize()).with_time(time)
+    }
+
+    /// Checks that the camera can form an image: finite vectors, `look_at` away from
+    /// `position`, `up` not along the view, a field of view in (0°, 180°), a resolution of
+    /// 1 to [`MAX_RESOLUTION`] per side and at most [`MAX_PIXELS`], an aperture ≥ 0 with a
+    /// positive focus distance, and a shutter with `open ≤ close`.
+    ///
+    /// # Errors
+    /// The first problem found, naming the field.
+    pub fn validate(&self) -> Result<(), SceneError> {
+        finite3(|| "camera: position".into(), self.position)?;
+        finite3(|| "camera: look_at".into(), self.look_at)?;
+        finite3(|| "camera: up".into(), self.up)?;
+        let view = self.look_at - self.position;
+        if view.length_squared() == 0.0 {
+            return Err(SceneError::Camera("look_at equals position".into()));
+        }
+        if view.normalize().cross(self.up).length_squared() < 1e-12 {
+            return Err(SceneError::Camera(
+                "up is parallel to the view direction (or zero)".into(),
+            ));
+        }
+        let fov = self.vertical_fov_degrees;
+        if !fov.is_finite() {
+            return Err(SceneError::NonFinite {
+                what: "camera: vertical_fov_degrees".into(),
+                value: fov,
+            });
+        }
+        if !(fov > 0.0 && fov < 180.0) {
+            return Err(SceneError::OutOfRange {
+                what: "camera: vertical_fov_degrees".into(),
+                value: fov,
+                range: "(0, 180)",
+            });
+        }
+        for (side, v) in ["width", "height"].iter().zip(self.resolution) {
+            if v == 0 {
+                return Err(SceneError::Camera(format!("resolution {side} is 0")));
+            }
+            if v > MAX_RESOLUTION {
+                return Err(SceneError::TooLarge {
+                    what: format!("camera: resolution {side}"),
+                    value: u64::from(v),
+                    limit: u64::from(MAX_RESOLUTION),
+                });
+            }
+        }
+        let pixels = u64::from(self.width()) * u64::from(self.height());
+        if pixels > MAX_PIXELS {
+            return Err(SceneError::TooLarge {
+                what: "camera: resolution".into(),
+                value: pixels,
+                limit: MAX_PIXELS,
+            });
+        }
+        for (name, v) in [
+            ("aperture_radius", self.aperture_radius),
+            ("shutter open", self.shutter[0]),
+            ("shutter close", self.shutter[1]),
+        ] {
+            if !v.is_finite() {
+                return Err(SceneError::NonFinite {
+                    what: format!("camera: {name}"),
+                    value: v,
+                });
+            }
+        }
+        if self.aperture_radius < 0.0 {
+            return Err(SceneError::OutOfRange {
+                what: "camera: aperture_radius".into(),
+                value: self.aperture_radius,
+                range: "[0, ∞)",
+            });
+        }
+        if self.is_thin_lens() && !(self.focus_distance > 0.0 && self.focus_distance.is_finite()) {
+            return Err(SceneError::OutOfRange {
+                what: "camera: focus_distance".into(),
+                value: self.focus_distance,
+                range: "(0, ∞) when aperture_radius > 0",
+            });
+        }
+        if self.shutter[0] > self.shutter[1] {
+            return Err(SceneError::Camera(format!(
+                "shutter opens at {} after it closes at {}",
+                self.shutter[0], self.shutter[1]
+            )));
+        }
+        Ok(())
+    }
+}

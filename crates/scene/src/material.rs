@@ -1,0 +1,203 @@
+//! Materials: the lecture's coefficients, in radiometric form.
+//!
+//! - Lambertian diffuse reflectance ρ, BRDF `f_d = ρ / π`;
+//! - Phong specular `kₛ` with exponent `n`, normalised (Lewis 1994, "Making Shaders More
+//!   Physically Plausible"): `f_s(ω_i, ω_o) = kₛ (n + 2) / (2π) · cosⁿ α` with α the angle between
+//!   the mirror direction of `ω_i` and `ω_o`. Its directional albedo
+//!   `∫ f_s cos θ_o dω_o ≤ kₛ (n + 2)/(2π) · 2π/(n + 2) = kₛ` never exceeds `kₛ`, for every n;
+//! - ideal (or glossy) mirror `k_r`, ideal (or glossy) transmission `k_t` with index of
+//!   refraction η; `gloss` = 0 is ideal, `gloss` = n > 0 spreads reflected and refracted rays
+//!   over a cosⁿ lobe around the ideal direction;
+//! - emitted radiance `L_e` of a Lambertian emitter (its radiosity is `π L_e`).
+
+use std::f32::consts::PI;
+
+use glam::Vec3;
+
+use crate::SceneError;
+use crate::error::{finite3, range};
+
+/// A surface's reflection, transmission and emission. All colours are linear RGB.
+///
+/// ```
+/// use strahl_scene::Material;
+/// use glam::Vec3;
+///
+/// let white = Material::diffuse(Vec3::new(0.725, 0.71, 0.68));
+/// assert!(white.validate("white").is_ok());
+/// let glass = Material::default().with_transmission(Vec3::ONE, 1.5);
+/// assert!(glass.is_transparent());
+/// assert!(Material::diffuse(Vec3::ONE).validate("too white").is_err()); // ρ must stay below 1
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Material {
+    /// Lambertian reflectance ρ ∈ [0, 1) per channel; the BRDF is ρ/π.
+    pub diffuse: Vec3,
+    /// Phong specular coefficient kₛ ∈ [0, 1] (normalised lobe, see the module docs).
+    pub specular: Vec3,
+    /// Phong exponent n ≥ 0.
+    pub shininess: f32,
+    /// Mirror coefficient k_r ∈ [0, 1].
+    pub mirror: Vec3,
+    /// Transmission coefficient k_t ∈ [0, 1].
+    pub transmission: Vec3,
+    /// Index of refraction η > 0 of the medium behind the surface (relative to outside).
+    pub ior: f32,
+    /// 0: ideal reflection and refraction; n > 0: a cosⁿ lobe around the ideal direction.
+    pub gloss: f32,
+    /// Emitted radiance L_e ≥ 0 (a Lambertian emitter on the side the normal faces).
+    pub emission: Vec3,
+}
+
+impl Default for Material {
+    /// Black: reflects, transmits and emits nothing; η = 1.
+    fn default() -> Self {
+        Self {
+            diffuse: Vec3::ZERO,
+            specular: Vec3::ZERO,
+            shininess: 0.0,
+            mirror: Vec3::ZERO,
+            transmission: Vec3::ZERO,
+            ior: 1.0,
+            gloss: 0.0,
+            emission: Vec3::ZERO,
+        }
+    }
+}
+
+impl Material {
+    /// A Lambertian material of reflectance ρ.
+    #[must_use]
+    pub fn diffuse(rho: Vec3) -> Self {
+        Self {
+            diffuse: rho,
+            ..Self::default()
+        }
+    }
+
+    /// A Lambertian emitter of radiance `emission` that reflects nothing.
+    #[must_use]
+    pub fn emissive(emission: Vec3) -> Self {
+        Self {
+            emission,
+            ..Self::default()
+        }
+    }
+
+    /// The same material with a Phong specular lobe `ks`, exponent `n`.
+    #[must_use]
+    pub fn with_specular(self, ks: Vec3, n: f32) -> Self {
+        Self {
+            specular: ks,
+            shininess: n,
+            ..self
+        }
+    }
+
+    /// The same material with mirror coefficient `kr`.
+    #[must_use]
+    pub fn with_mirror(self, kr: Vec3) -> Self {
+        Self { mirror: kr, ..self }
+    }
+
+    /// The same material with transmission `kt` into a medium of index `ior`.
+    #[must_use]
+    pub fn with_transmission(self, kt: Vec3, ior: f32) -> Self {
+        Self {
+            transmission: kt,
+            ior,
+            ..self
+        }
+    }
+
+    /// The same material with a glossy lobe of exponent `gloss` (0 for ideal).
+    #[must_use]
+    pub fn with_gloss(self, gloss: f32) -> Self {
+        Self { gloss, ..self }
+    }
+
+    /// The same material emitting radiance `emission`.
+    #[must_use]
+    pub fn with_emission(self, emission: Vec3) -> Self {
+        Self { emission, ..self }
+    }
+
+    /// Whether it emits light (an area light when on a surface).
+    #[must_use]
+    pub fn is_emissive(&self) -> bool {
+        self.emission.max_element() > 0.0
+    }
+
+    /// Whether it transmits light.
+    #[must_use]
+    pub fn is_transparent(&self) -> bool {
+        self.transmission.max_element() > 0.0
+    }
+
+    /// Whether its mirror or transmission rays are spread over a lobe.
+    #[must_use]
+    pub fn is_glossy(&self) -> bool {
+        self.gloss > 0.0 && (self.mirror.max_element() > 0.0 || self.is_transparent())
+    }
+
+    /// The diffuse BRDF ρ/π.
+    #[must_use]
+    pub fn diffuse_brdf(&self) -> Vec3 {
+        self.diffuse / PI
+    }
+
+    /// The normalised Phong specular BRDF `kₛ (n + 2)/(2π) cosⁿ α` for `cos α` between the
+    /// mirror direction of the incident light and the outgoing direction (0 for cos α ≤ 0).
+    #[must_use]
+    pub fn phong_brdf(&self, cos_alpha: f32) -> Vec3 {
+        if cos_alpha <= 0.0 {
+            return Vec3::ZERO;
+        }
+        self.specular * ((self.shininess + 2.0) / (2.0 * PI) * cos_alpha.powf(self.shininess))
+    }
+
+    /// Checks the ranges of the format: coefficients in [0, 1], diffuse below 1, emission ≥ 0,
+    /// exponents ≥ 0, η > 0, all finite. `name` is used in the error.
+    ///
+    /// # Errors
+    /// [`SceneError::NonFinite`] or [`SceneError::OutOfRange`] naming the material and field.
+    pub fn validate(&self, name: &str) -> Result<(), SceneError> {
+        let what = |field: &str| format!("material `{name}`: {field}");
+        let channels = |field: &str, v: Vec3, hi: f32, open: bool, r: &'static str| {
+            finite3(|| what(field), v)?;
+            for c in v.to_array() {
+                range(|| what(field), c, 0.0, hi, open, r)?;
+            }
+            Ok::<(), SceneError>(())
+        };
+        channels("diffuse", self.diffuse, 1.0, true, "[0, 1)")?;
+        channels("specular", self.specular, 1.0, false, "[0, 1]")?;
+        channels("mirror", self.mirror, 1.0, false, "[0, 1]")?;
+        channels("transmission", self.transmission, 1.0, false, "[0, 1]")?;
+        channels("emission", self.emission, f32::INFINITY, false, "[0, ∞)")?;
+        range(
+            || what("shininess"),
+            self.shininess,
+            0.0,
+            f32::INFINITY,
+            false,
+            "[0, ∞)",
+        )?;
+        range(
+            || what("gloss"),
+            self.gloss,
+            0.0,
+            f32::INFINITY,
+            false,
+            "[0, ∞)",
+        )?;
+        if self.ior.is_nan() || self.ior <= 0.0 || !self.ior.is_finite() {
+            return Err(SceneError::OutOfRange {
+                what: what("ior"),
+                value: self.ior,
+                range: "(0, ∞)",
+            });
+        }
+        Ok(())
+    }
+}

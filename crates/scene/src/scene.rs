@@ -1,0 +1,401 @@
+//! The scene: camera, materials, objects and lights, built and validated in one place.
+
+use glam::{Affine3A, Vec3};
+use strahl_geometry::{Primitive, Sphere};
+
+use crate::error::finite3;
+use crate::{Camera, Light, Material, Mesh, Object, ObjectDesc, SceneError, Shape};
+
+/// The largest number of primitives a scene may hold (2²⁸).
+pub const MAX_PRIMITIVES: usize = 1 << 28;
+
+/// What a scene needs from a renderer, so that renderers can skip the rest ("skip what a
+/// scene does not need": no lens samples without an aperture, no time samples without motion,
+/// no refraction rays without transparency).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Features {
+    /// Some material transmits light.
+    pub transparency: bool,
+    /// Some material spreads its mirror or transmission rays over a lobe.
+    pub gloss: bool,
+    /// Some object emits light (area lights to sample).
+    pub area_lights: bool,
+    /// The camera has a lens aperture.
+    pub aperture: bool,
+    /// Some object moves, or the shutter is open over an interval with something moving.
+    pub motion: bool,
+}
+
+/// A validated scene. Build one with [`Scene::builder`], load one with `strahl-io`, or take
+/// the built-in [`crate::presets::cornell_box`].
+///
+/// ```
+/// use strahl_scene::{Camera, Light, Material, Mesh, ObjectDesc, Scene};
+/// use glam::Vec3;
+///
+/// let floor = Mesh::new(
+///     vec![Vec3::new(-1.0, 0.0, -1.0), Vec3::new(1.0, 0.0, -1.0), Vec3::new(1.0, 0.0, 1.0), Vec3::new(-1.0, 0.0, 1.0)],
+///     vec![[0, 2, 1], [0, 3, 2]],
+/// );
+/// let scene = Scene::builder()
+///     .camera(Camera::new(Vec3::new(0.0, 1.0, -3.0), Vec3::ZERO, Vec3::Y, 45.0, [64, 48]))
+///     .material("grey", Material::diffuse(Vec3::splat(0.5)))
+///     .object(ObjectDesc::mesh("floor", floor, "grey"))
+///     .object(ObjectDesc::sphere("ball", Vec3::new(0.0, 0.5, 0.0), 0.5, "grey"))
+///     .light(Light::point(Vec3::new(0.0, 3.0, 0.0), Vec3::splat(10.0)))
+///     .build()?;
+/// assert_eq!(scene.primitive_count(), 3);
+/// assert!(!scene.features().area_lights);
+/// # Ok::<(), strahl_scene::SceneError>(())
+/// ```
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scene {
+    camera: Camera,
+    materials: Vec<(String, Material)>,
+    objects: Vec<Object>,
+    lights: Vec<Light>,
+    background: Vec3,
+    ambient: Vec3,
+    dropped_triangles: usize,
+}
+
+impl Scene {
+    /// An empty builder.
+    #[must_use]
+    pub fn builder() -> SceneBuilder {
+        SceneBuilder::default()
+    }
+
+    /// The camera.
+    #[must_use]
+    pub fn camera(&self) -> &Camera {
+        &self.camera
+    }
+
+    /// The same scene seen through another camera.
+    ///
+    /// # Errors
+    /// If the camera is invalid.
+    pub fn with_camera(mut self, camera: Camera) -> Result<Self, SceneError> {
+        camera.validate()?;
+        self.camera = camera;
+        Ok(self)
+    }
+
+    /// The named materials, in definition order; objects refer to them by index.
+    #[must_use]
+    pub fn materials(&self) -> &[(String, Material)] {
+        &self.materials
+    }
+
+    /// The material of index `index`.
+    ///
+    /// # Panics
+    /// If `index` is out of range.
+    #[must_use]
+    pub fn material(&self, index: usize) -> &Material {
+        &self.materials[index].1
+    }
+
+    /// The objects, in definition order.
+    #[must_use]
+    pub fn objects(&self) -> &[Object] {
+        &self.objects
+    }
+
+    /// The object named `name`.
+    #[must_use]
+    pub fn object(&self, name: &str) -> Option<&Object> {
+        self.objects.iter().find(|o| o.name == name)
+    }
+
+    /// The point lights.
+    #[must_use]
+    pub fn lights(&self) -> &[Light] {
+        &self.lights
+    }
+
+    /// The indices of the objects whose material emits: the area lights.
+    #[must_use]
+    pub fn area_lights(&self) -> Vec<usize> {
+        (0..self.objects.len())
+            .filter(|&i| self.material(self.objects[i].material).is_emissive())
+            .collect()
+    }
+
+    /// Radiance of rays that hit nothing.
+    #[must_use]
+    pub fn background(&self) -> Vec3 {
+        self.background
+    }
+
+    /// The classic ambient term, added as `ambient · diffuse` at every hit.
+    #[must_use]
+    pub fn ambient(&self) -> Vec3 {
+        self.ambient
+    }
+
+    /// How many zero-area triangles were dropped while building (they could never be hit, and
+    /// have no normal). Dropping is a warning, not an error; loaders report the count.
+    #[must_use]
+    pub fn dropped_triangles(&self) -> usize {
+        self.dropped_triangles
+    }
+
+    /// The bounding box of all objects (at shutter open and close).
+    #[must_use]
+    pub fn bounds(&self) -> strahl_geometry::Aabb {
+        let (prims, _, motion) = self.primitives();
+        prims
+            .iter()
+            .zip(&motion)
+            .fold(strahl_geometry::Aabb::EMPTY, |b, (p, m)| {
+                let a = p.aabb();
+                b.union(a)
+                    .union(strahl_geometry::Aabb::new(a.min + *m, a.max + *m))
+            })
+    }
+
+    /// The total number of primitives (faces and spheres).
+    #[must_use]
+    pub fn primitive_count(&self) -> usize {
+        self.objects.iter().map(Object::primitive_count).sum()
+    }
+
+    /// What the scene needs from a renderer.
+    #[must_use]
+    pub fn features(&self) -> Features {
+        let used =
+            |f: fn(&Material) -> bool| self.objects.iter().any(|o| f(self.material(o.material)));
+        let moving = self.objects.iter().any(|o| o.motion != Vec3::ZERO);
+        Features {
+            transparency: used(Material::is_transparent),
+            gloss: used(Material::is_glossy),
+            area_lights: used(Material::is_emissive),
+            aperture: self.camera.is_thin_lens(),
+            motion: moving,
+        }
+    }
+
+    /// The scene's primitives for an accelerator, with the object each came from and its
+    /// motion: `(primitives, objects, motion)`, three vectors of equal length.
+    #[must_use]
+    pub fn primitives(&self) -> (Vec<Primitive>, Vec<u32>, Vec<Vec3>) {
+        let n = self.primitive_count();
+        let (mut prims, mut owner, mut motion) = (
+            Vec::with_capacity(n),
+            Vec::with_capacity(n),
+            Vec::with_capacity(n),
+        );
+        for (i, o) in self.objects.iter().enumerate() {
+            match &o.shape {
+                Shape::Mesh(m) => {
+                    prims.extend((0..m.len()).map(|f| Primitive::Triangle(m.triangle(f))))
+                }
+                Shape::Sphere(s) => prims.push(Primitive::Sphere(*s)),
+            }
+            owner.resize(prims.len(), i as u32);
+            motion.resize(prims.len(), o.motion);
+        }
+        (prims, owner, motion)
+    }
+}
+
+/// Collects a scene's parts; [`SceneBuilder::build`] validates them all.
+#[derive(Clone, Debug, Default)]
+pub struct SceneBuilder {
+    camera: Option<Camera>,
+    materials: Vec<(String, Material)>,
+    objects: Vec<ObjectDesc>,
+    lights: Vec<Light>,
+    background: Vec3,
+    ambient: Vec3,
+}
+
+impl SceneBuilder {
+    /// Sets the camera (required).
+    #[must_use]
+    pub fn camera(mut self, camera: Camera) -> Self {
+        self.camera = Some(camera);
+        self
+    }
+
+    /// Defines a material under `name`.
+    #[must_use]
+    pub fn material(mut self, name: impl Into<String>, material: Material) -> Self {
+        self.materials.push((name.into(), material));
+        self
+    }
+
+    /// Adds an object.
+    #[must_use]
+    pub fn object(mut self, object: ObjectDesc) -> Self {
+        self.objects.push(object);
+        self
+    }
+
+    /// Adds a point light.
+    #[must_use]
+    pub fn light(mut self, light: Light) -> Self {
+        self.lights.push(light);
+        self
+    }
+
+    /// Sets the background radiance (default black).
+    #[must_use]
+    pub fn background(mut self, radiance: Vec3) -> Self {
+        self.background = radiance;
+        self
+    }
+
+    /// Sets the ambient term (default zero).
+    #[must_use]
+    pub fn ambient(mut self, ambient: Vec3) -> Self {
+        self.ambient = ambient;
+        self
+    }
+
+    /// Validates everything and applies the objects' transforms. Zero-area triangles are
+    /// dropped and counted ([`Scene::dropped_triangles`]).
+    ///
+    /// # Errors
+    /// The first problem found: a missing or invalid camera, an invalid material or light, an
+    /// object with an undefined material, a duplicate name, a face index out of range, a
+    /// non-finite vertex, a sphere under a non-uniform scale, too many primitives, or no
+    /// surface at all ([`SceneError::Empty`]).
+    pub fn build(self) -> Result<Scene, SceneError> {
+        let camera = self
+            .camera
+            .ok_or_else(|| SceneError::Camera("no camera".into()))?;
+        camera.validate()?;
+        for (i, (name, m)) in self.materials.iter().enumerate() {
+            m.validate(name)?;
+            if self.materials[..i].iter().any(|(n, _)| n == name) {
+                return Err(SceneError::DuplicateName {
+                    kind: "material",
+                    name: name.clone(),
+                });
+            }
+        }
+        for (i, l) in self.lights.iter().enumerate() {
+            l.validate(i)?;
+        }
+        finite3(|| "background".into(), self.background)?;
+        finite3(|| "ambient".into(), self.ambient)?;
+        let mut objects = Vec::with_capacity(self.objects.len());
+        let mut dropped = 0;
+        let mut total = 0usize;
+        for (i, d) in self.objects.iter().enumerate() {
+            if self.objects[..i].iter().any(|o| o.name == d.name) {
+                return Err(SceneError::DuplicateName {
+                    kind: "object",
+                    name: d.name.clone(),
+                });
+            }
+            let material = self
+                .materials
+                .iter()
+                .position(|(n, _)| *n == d.material)
+                .ok_or_else(|| SceneError::UnknownMaterial {
+                    object: d.name.clone(),
+                    material: d.material.clone(),
+                })?;
+            let (shape, removed) = place(d)?;
+            dropped += removed;
+            finite3(|| format!("object `{}`: motion", d.name), d.motion)?;
+            let object = Object {
+                name: d.name.clone(),
+                shape,
+                material,
+                motion: d.motion,
+            };
+            total += object.primitive_count();
+            if total > MAX_PRIMITIVES {
+                return Err(SceneError::TooLarge {
+                    what: "primitives".into(),
+                    value: total as u64,
+                    limit: MAX_PRIMITIVES as u64,
+                });
+            }
+            objects.push(object);
+        }
+        if total == 0 {
+            return Err(SceneError::Empty);
+        }
+        Ok(Scene {
+            camera,
+            materials: self.materials,
+            objects,
+            lights: self.lights,
+            background: self.background,
+            ambient: self.ambient,
+            dropped_triangles: dropped,
+        })
+    }
+}
+
+/// The shape in world coordinates, and how many degenerate faces were dropped.
+fn place(d: &ObjectDesc) -> Result<(Shape, usize), SceneError> {
+    let t: &Affine3A = &d.transform;
+    if !t.is_finite() || t.matrix3.determinant() == 0.0 {
+        return Err(SceneError::BadTransform {
+            object: d.name.clone(),
+            reason: "the transform is singular or not finite",
+        });
+    }
+    match &d.shape {
+        Shape::Sphere(s) => {
+            finite3(|| format!("object `{}`: sphere center", d.name), s.center)?;
+            if !(s.radius > 0.0 && s.radius.is_finite()) {
+                return Err(SceneError::OutOfRange {
+                    what: format!("object `{}`: sphere radius", d.name),
+                    value: s.radius,
+                    range: "(0, ∞)",
+                });
+            }
+            let m = t.matrix3;
+            let (a, b, c) = (m.x_axis.length(), m.y_axis.length(), m.z_axis.length());
+            let ortho = m.x_axis.dot(m.y_axis).abs()
+                + m.y_axis.dot(m.z_axis).abs()
+                + m.z_axis.dot(m.x_axis).abs();
+            if (a - b).abs() > 1e-5 * a || (a - c).abs() > 1e-5 * a || ortho > 1e-5 * a * a {
+                return Err(SceneError::BadTransform {
+                    object: d.name.clone(),
+                    reason: "an analytic sphere takes only uniform scales, rotations and translations",
+                });
+            }
+            Ok((
+                Shape::Sphere(Sphere::new(t.transform_point3(s.center), s.radius * a)),
+                0,
+            ))
+        }
+        Shape::Mesh(mesh) => {
+            for (f, face) in mesh.indices.iter().enumerate() {
+                if let Some(&index) = face.iter().find(|&&i| i as usize >= mesh.positions.len()) {
+                    return Err(SceneError::BadIndex {
+                        object: d.name.clone(),
+                        face: f,
+                        index,
+                        vertices: mesh.positions.len(),
+                    });
+                }
+            }
+            for (k, &p) in mesh.positions.iter().enumerate() {
+                finite3(|| format!("object `{}`: vertex {k}", d.name), p)?;
+            }
+            let world = mesh.transformed(t);
+            let keep: Vec<[u32; 3]> = (0..world.len())
+                .filter(|&f| !world.triangle(f).is_degenerate())
+                .map(|f| world.indices[f])
+                .collect();
+            let dropped = world.len() - keep.len();
+            Ok((
+                Shape::Mesh(Mesh {
+                    positions: world.positions,
+                    indices: keep,
+                }),
+                dropped,
+            ))
+        }
+    }
+}
