@@ -38,33 +38,16 @@ pub(crate) fn soup(n: usize, size: f32, seed: u64) -> Vec<Triangle> {
         .collect()
 }
 
-/// The Cornell box's 36 triangles, from the copy in `tests/scenes`.
+/// The Cornell box's 38 triangles (the built-in preset).
 pub(crate) fn cornell_box() -> Vec<Triangle> {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/scenes/cornell-box");
-    let names = [
-        "floor",
-        "ceiling",
-        "back_wall",
-        "left_wall",
-        "right_wall",
-        "short_block",
-        "tall_block",
-        "light",
-    ];
-    let mut tris = Vec::new();
-    for name in names {
-        let text = std::fs::read_to_string(format!("{dir}/{name}.obj")).expect("Cornell box OBJ");
-        let v: Vec<Vec3> = text
-            .lines()
-            .filter_map(|l| l.strip_prefix("v "))
-            .map(|l| {
-                let c: Vec<f32> = l.split_whitespace().map(|x| x.parse().unwrap()).collect();
-                Vec3::new(c[0], c[1], c[2])
-            })
-            .collect();
-        tris.extend(v.chunks_exact(3).map(|t| Triangle::new(t[0], t[1], t[2])));
-    }
-    tris
+    let (prims, _, _) = strahl::scene::presets::cornell_box().primitives();
+    prims
+        .into_iter()
+        .map(|p| match p {
+            Primitive::Triangle(t) => t,
+            _ => unreachable!("the Cornell box is all triangles"),
+        })
+        .collect()
 }
 
 pub(crate) fn primitives(tris: &[Triangle]) -> Vec<Primitive> {

@@ -19,13 +19,11 @@ use glam::{Vec2, Vec3};
 use strahl_geometry::{Aabb, Ray};
 use strahl_sampling::warp::square_to_disk_concentric;
 
-use crate::SceneError;
 use crate::error::finite3;
+use crate::{MAX_PIXELS, SceneError};
 
-/// The largest image side accepted, and the largest pixel count.
+/// The largest image side accepted (the pixel count is limited by [`MAX_PIXELS`]).
 pub const MAX_RESOLUTION: u32 = 1 << 16;
-/// The largest number of pixels accepted (2²⁸, 1 GiB of f32 RGB).
-pub const MAX_PIXELS: u64 = 1 << 28;
 
 /// A pinhole or thin-lens camera.
 ///

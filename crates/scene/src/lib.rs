@@ -9,22 +9,36 @@
 //!   with transforms and linear motion;
 //! - [`Scene`] and its [`SceneBuilder`], which validates everything once ([`SceneError`]), and
 //!   [`Scene::features`], what a scene needs from a renderer;
-//! - [`presets::cornell_box`], the built-in default scene.
+//! - [`presets::cornell_box`], the built-in default scene;
+//! - [`Film`] (f64 accumulators of radiance, its square and counts per pixel, tiles that merge
+//!   exactly) and [`Image`];
+//! - error metrics against a reference ([`Comparison`]: MSE, RMSE, relative MSE, MAE, PSNR,
+//!   masks) and a per-pixel [`z_test`] against a reference mean and variance.
 //!
 //! Radiometric units: lengths are in the scene's own unit; emission, intensities and pixel
 //! values share one linear radiance unit, so images are comparable with other renderers'.
 
 mod camera;
 mod error;
+mod film;
+mod image;
 mod light;
 mod material;
+mod metrics;
 mod object;
 pub mod presets;
 mod scene;
+mod z_test;
 
-pub use camera::{Camera, MAX_PIXELS, MAX_RESOLUTION};
+pub use camera::{Camera, MAX_RESOLUTION};
 pub use error::SceneError;
+pub use film::{Film, FilmTile, TileRect, Tiles};
+pub use image::{Image, MAX_PIXELS, SizeError};
 pub use light::Light;
 pub use material::Material;
+pub use metrics::{
+    Comparison, MetricsError, RELATIVE_MSE_EPSILON, mae, mse, psnr, relative_mse, rmse,
+};
 pub use object::{Mesh, Object, ObjectDesc, Shape};
 pub use scene::{Features, MAX_PRIMITIVES, Scene, SceneBuilder};
+pub use z_test::{ZTest, inverse_normal_cdf, z_test};
