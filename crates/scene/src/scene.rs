@@ -1,5 +1,7 @@
 //! The scene: camera, materials, objects and lights, built and validated in one place.
 
+use std::collections::{HashMap, HashSet};
+
 use glam::{Affine3A, Vec3};
 use strahl_geometry::{Primitive, Sphere};
 
@@ -268,9 +270,10 @@ impl SceneBuilder {
             .camera
             .ok_or_else(|| SceneError::Camera("no camera".into()))?;
         camera.validate()?;
+        let mut material_index = HashMap::with_capacity(self.materials.len());
         for (i, (name, m)) in self.materials.iter().enumerate() {
             m.validate(name)?;
-            if self.materials[..i].iter().any(|(n, _)| n == name) {
+            if material_index.insert(name.as_str(), i).is_some() {
                 return Err(SceneError::DuplicateName {
                     kind: "material",
                     name: name.clone(),
@@ -285,21 +288,20 @@ impl SceneBuilder {
         let mut objects = Vec::with_capacity(self.objects.len());
         let mut dropped = 0;
         let mut total = 0usize;
-        for (i, d) in self.objects.iter().enumerate() {
-            if self.objects[..i].iter().any(|o| o.name == d.name) {
+        let mut names = HashSet::with_capacity(self.objects.len());
+        for d in &self.objects {
+            if !names.insert(d.name.as_str()) {
                 return Err(SceneError::DuplicateName {
                     kind: "object",
                     name: d.name.clone(),
                 });
             }
-            let material = self
-                .materials
-                .iter()
-                .position(|(n, _)| *n == d.material)
-                .ok_or_else(|| SceneError::UnknownMaterial {
+            let material = *material_index.get(d.material.as_str()).ok_or_else(|| {
+                SceneError::UnknownMaterial {
                     object: d.name.clone(),
                     material: d.material.clone(),
-                })?;
+                }
+            })?;
             let (shape, removed) = place(d)?;
             dropped += removed;
             finite3(|| format!("object `{}`: motion", d.name), d.motion)?;
