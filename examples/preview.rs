@@ -31,7 +31,8 @@ fn main() -> Result<(), Box<dyn Error>> {
         for o in &offsets {
             let ray = camera.ray(Vec2::new(i as f32, j as f32) + *o, Vec2::ZERO, 0.0);
             if let Some(hit) = geometry.intersect(&ray) {
-                let material = scene.material(scene.objects()[owner[hit.primitive as usize] as usize].material);
+                let material = scene
+                    .material(scene.objects()[owner[hit.primitive as usize] as usize].material);
                 let n = prims[hit.primitive as usize].normal(Vec3::ZERO);
                 sum += material.emission + material.diffuse * n.dot(ray.direction).abs();
             }
@@ -44,6 +45,9 @@ fn main() -> Result<(), Box<dyn Error>> {
         fs::create_dir_all(dir)?;
     }
     img.save(&out)?;
-    println!("wrote {} ({size}×{size}, {spp} jittered samples per pixel)", out.display());
+    println!(
+        "wrote {} ({size}×{size}, {spp} jittered samples per pixel)",
+        out.display()
+    );
     Ok(())
 }

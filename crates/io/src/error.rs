@@ -91,31 +91,44 @@ impl LoadError {
 pub const MAX_FILE_BYTES: u64 = 1 << 30;
 
 /// Reads a whole file, with the size limit and the path in the error.
+///
+/// Only regular files are read: a directory, a device (`/dev/zero`, `/dev/random`), a FIFO or
+/// a socket is an [`LoadError::Io`] error (`InvalidInput`), so that no path can make a loader
+/// hang or read without end. A file over [`MAX_FILE_BYTES`] is a [`LoadError::Limits`] error;
+/// the read itself is bounded too (a file that grows while it is read cannot exceed the limit).
 pub(crate) fn read_file(path: &std::path::Path) -> Result<Vec<u8>, LoadError> {
+    use std::io::Read;
     let io = |source| LoadError::Io {
         path: path.to_path_buf(),
         source,
     };
+    let invalid = |what: &str| LoadError::Io {
+        path: path.to_path_buf(),
+        source: std::io::Error::new(std::io::ErrorKind::InvalidInput, what.to_string()),
+    };
+    let too_large = |value: u64| LoadError::Limits {
+        path: path.to_path_buf(),
+        what: "file size".into(),
+        value,
+        limit: MAX_FILE_BYTES,
+    };
     let meta = std::fs::metadata(path).map_err(io)?;
     if meta.is_dir() {
-        return Err(LoadError::Io {
-            path: path.to_path_buf(),
-            source: std::io::Error::new(
-                std::io::ErrorKind::InvalidInput,
-                "is a directory, not a file",
-            ),
-        });
+        return Err(invalid("is a directory, not a file"));
+    }
+    if !meta.is_file() {
+        return Err(invalid("is not a regular file (a device, FIFO or socket)"));
     }
     if meta.len() > MAX_FILE_BYTES {
-        return Err(LoadError::Limits {
-            path: path.to_path_buf(),
-            what: "file size".into(),
-            value: meta.len(),
-            limit: MAX_FILE_BYTES,
-        });
+        return Err(too_large(meta.len()));
     }
-    std::fs::read(path).map_err(|source| LoadError::Io {
-        path: path.to_path_buf(),
-        source,
-    })
+    let file = std::fs::File::open(path).map_err(io)?;
+    let mut bytes = Vec::with_capacity(usize::try_from(meta.len()).unwrap_or(0));
+    file.take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(too_large(bytes.len() as u64));
+    }
+    Ok(bytes)
 }

@@ -1,9 +1,44 @@
 //! Scene files and images for strahl.
 //!
-//! - [`load_scene`]: a TOML scene ([`toml_scene`], the format of `docs/scene-format.md`), an
-//!   OBJ file with its MTL, or a glTF 2.0 file, by extension;
-//! - errors arranged by who is at fault: [`LoadError`].
+//! - [`load_scene`]: a TOML scene ([`load_toml`], the format of `docs/scene-format.md`), an
+//!   OBJ file with its MTL ([`load_obj`]), or a glTF 2.0 file ([`load_gltf`]), by extension;
+//! - [`write_toml`]: a scene as TOML plus one OBJ file per mesh;
+//! - [`image`]: EXR in and out (linear float RGB, bit-exact), PNG out (exposure, sRGB);
+//! - errors arranged by who is at fault: [`LoadError`] and [`image::ImageError`]. Bad input is an error naming the file,
+//!   and the table (or object, or line) and key; it never panics.
 
 mod error;
+pub mod gltf;
+pub mod image;
+mod obj;
+mod toml_scene;
+
+use std::path::Path;
 
 pub use error::{LoadError, MAX_FILE_BYTES};
+pub use gltf::{GltfReport, load_gltf, load_gltf_with_report};
+pub use obj::{DEFAULT_MATERIAL, OBJ_RESOLUTION, load_obj};
+pub use toml_scene::{load_toml, parse_toml, write_toml};
+
+use strahl_scene::Scene;
+
+/// Loads a scene by the extension of `path` (case-insensitive): `.toml` ([`load_toml`]),
+/// `.obj` ([`load_obj`]), `.gltf` and `.glb` ([`load_gltf`]).
+///
+/// # Errors
+/// [`LoadError::Unsupported`] for another extension; otherwise those of the loader.
+pub fn load_scene(path: &Path) -> Result<Scene, LoadError> {
+    let ext = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .map(str::to_ascii_lowercase);
+    match ext.as_deref() {
+        Some("toml") => load_toml(path),
+        Some("obj") => load_obj(path),
+        Some("gltf" | "glb") => load_gltf(path),
+        _ => Err(LoadError::Unsupported {
+            path: path.to_path_buf(),
+            what: "this file extension (expected .toml, .obj, .gltf or .glb)".into(),
+        }),
+    }
+}

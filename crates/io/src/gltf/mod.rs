@@ -1,0 +1,275 @@
+//! glTF 2.0 scenes (`.gltf` with external or embedded buffers, and `.glb`), through the
+//! [`gltf`](https://docs.rs/gltf/1.4) crate: [`load_gltf`] and [`load_gltf_with_report`].
+//!
+//! # What is read
+//!
+//! The default scene is walked (or scene 0, or, in a file without scenes, every node that is
+//! no other node's child), depth first, composing each node's transform (`matrix`, or
+//! `translation · rotation · scale` with the quaternion normalised) with its parent's. Nodes
+//! must form trees: a node with two parents, a node that is its own ancestor, and a scene
+//! that reaches a node twice are errors.
+//!
+//! | glTF | strahl |
+//! | --- | --- |
+//! | mesh primitive, mode `TRIANGLES` | an [`ObjectDesc::mesh`](strahl_scene::ObjectDesc::mesh) named `{node}/{mesh}/{k}`, its `POSITION`s placed by the node's world transform ([`ObjectDesc::transformed`](strahl_scene::ObjectDesc::transformed)); without `indices`, vertices `0, 1, 2, …` |
+//! | mode `TRIANGLE_STRIP` / `TRIANGLE_FAN` | triangulated: triangle i of a strip is `(i, i+1, i+2)` for even i and `(i, i+2, i+1)` for odd i, of a fan `(i+1, i+2, 0)` (the specification's orders, which keep the winding) |
+//! | mode `POINTS`, `LINES`, `LINE_LOOP`, `LINE_STRIP` | skipped (no area to render), listed in [`GltfReport::skipped`] |
+//! | primitive under a singular world transform (scale 0: glTF's way to hide a node) | skipped, listed in [`GltfReport::skipped`] |
+//! | the first node (in that walk) with a perspective camera | the [`Camera`]: position the node's world origin, view direction its −z axis, up its +y axis, `yfov` (radians) → `vertical_fov_degrees`, resolution `[round(512 · aspectRatio), 512]`, or `[512, 512]` without `aspectRatio` |
+//! | further cameras, orthographic cameras | not used, listed in [`GltfReport::skipped`] |
+//! | no perspective camera | [`Camera::framing`] of the scene's bounds at `[512, 512]` |
+//! | `KHR_lights_punctual` point light | [`Light::point`](strahl_scene::Light::point) at the node's world origin with intensity `I = color × intensity` (`range` is ignored: strahl's point lights fall off as 1/r² without a cut-off) |
+//! | `KHR_lights_punctual` spot and directional lights | skipped, listed in [`GltfReport::skipped`] |
+//! | material (by index) | one strahl material per glTF material, named `name` or `#index` (see below) |
+//! | primitive without a material | the material `#default`: glTF's default material (white, metallic 1, roughness 1) |
+//!
+//! Names: a node, mesh or material is called by its `name` when that name is unique among
+//! its kind and does not start with `#`, as `{name}#{index}` when it is a duplicate (or starts
+//! with `#`), and as `#{index}` when it has none; `{k}` is the primitive's index in its mesh.
+//! An object name that still collides gets `~2`, `~3`, … appended.
+//!
+//! # Materials: metallic-roughness onto strahl
+//!
+//! With base colour c (`baseColorFactor`'s RGB), metallic m, perceptual roughness r, α = r²,
+//! transmission t (`KHR_materials_transmission`, default 0), index of refraction η
+//! (`KHR_materials_ior`, default 1.5) and its normal-incidence Fresnel reflectance
+//! `F₀ = ((η − 1)/(η + 1))²` (0.04 for η = 1.5; 1 for the special value η = 0):
+//!
+//! | strahl [`Material`](strahl_scene::Material) field | value |
+//! | --- | --- |
+//! | `diffuse` ρ | `(1 − F₀)(1 − m)(1 − t) · c`, each channel at most 0.999 (strahl needs ρ < 1; only η ≈ 1 with c = 1 reaches it) |
+//! | `specular` kₛ | `F₀ (1 − m) + m · c` (glTF's `mix(F₀, c, m)`) |
+//! | `shininess` n | `2/α² − 2` (Walter et al. 2007, "Microfacet Models for Refraction through Rough Surfaces": the Beckmann ↔ Blinn-Phong correspondence), clamped to [1, 10⁴] |
+//! | `mirror` k_r | `m · c`: metals reflect their surroundings; a dielectric's Fresnel reflection appears only as the Phong highlight kₛ, so scenes without metals need no reflection rays |
+//! | `transmission` k_t | `(1 − F₀)(1 − m) · t · c` |
+//! | `ior` | η (1 for η = 0, where nothing is transmitted) |
+//! | `gloss` | n, or 0 (ideal mirror and refraction) where `2/α² − 2 ≥ 10⁴`, i.e. r ≤ 0.119 |
+//! | `emission` L_e | `emissiveFactor × emissiveStrength` (`KHR_materials_emissive_strength`, default 1) |
+//!
+//! The factors (1 − F₀) follow the glTF specification's `fresnel_mix` at normal incidence: the
+//! light a dielectric does not reflect specularly is shared between its diffuse and its
+//! transmitted layer. kₛ (direct light) and k_r (traced reflection) are two parts of the one
+//! specular lobe, as in Whitted's model. Not read: textures (any texture is listed in
+//! [`GltfReport::ignored`] and its factor used alone), vertex colours, the alpha channel and
+//! `alphaMode` (surfaces are opaque; non-opaque modes are listed), `doubleSided`, normals,
+//! skins, morph targets and animations (the base positions are used).
+//!
+//! # Units
+//!
+//! glTF gives point-light intensity in candela (lm/sr), a photometric unit; strahl has one
+//! arbitrary linear radiance unit (see `strahl_scene`). The photometric-to-radiometric factor
+//! is taken as 1, for lights and emitters alike: `I = color × intensity` and
+//! `L_e = emissiveFactor × emissiveStrength`. Dividing by 683 lm/W (the luminous efficacy of
+//! 555 nm light, exact for that wavelength only) would scale every light and emitter of the
+//! file by the same constant, changing nothing but the exposure; leaving it out keeps the
+//! file's numbers readable in the scene.
+//!
+//! # Errors
+//!
+//! Every error names the file ([`LoadError::path`]) and, where it can, the node, mesh,
+//! primitive, accessor or material: [`LoadError::Syntax`] for malformed JSON or a truncated
+//! GLB; [`LoadError::Invalid`] for what `gltf`'s validation rejects (missing fields, indices
+//! out of range), accessors that do not fit their buffers, out-of-range factors and NaN
+//! transforms; [`LoadError::Io`] naming an external buffer file that cannot be read;
+//! [`LoadError::Unsupported`] for unsupported required extensions, sparse or quantized
+//! accessors and projective node matrices; [`LoadError::Limits`] beyond
+//! [`strahl_scene::MAX_PRIMITIVES`] triangles in all; [`LoadError::Scene`] for what the
+//! [`SceneBuilder`](strahl_scene::SceneBuilder) rejects, such as a NaN vertex (naming the
+//! object) or a vertex index out of range.
+
+mod accessor;
+mod file;
+mod material;
+mod walk;
+
+use std::collections::HashSet;
+use std::path::Path;
+
+use glam::Vec3;
+use strahl_scene::{Camera, Scene};
+
+use crate::error::LoadError;
+use file::invalid;
+use material::Pbr;
+use walk::Walk;
+
+/// The resolution's height (and the width without an aspect ratio) of a glTF camera and of
+/// the framing camera.
+pub const RESOLUTION: u32 = 512;
+
+/// The name of the material of primitives without one.
+pub const DEFAULT_MATERIAL: &str = "#default";
+
+/// What [`load_gltf_with_report`] left out: the loaded scene is complete otherwise.
+#[derive(Clone, Debug, Default, PartialEq, Eq)]
+pub struct GltfReport {
+    /// Parts not loaded at all: non-triangle primitives, primitives under a singular
+    /// transform, spot and directional lights, orthographic and further cameras.
+    pub skipped: Vec<String>,
+    /// Properties loaded without some of their data: textures, non-opaque alpha modes,
+    /// skins and morph targets.
+    pub ignored: Vec<String>,
+}
+
+/// Loads a glTF 2.0 file (`.gltf` or `.glb`) as a scene, by the mapping of the
+/// [module docs](self). What was skipped is dropped silently; use
+/// [`load_gltf_with_report`] to see it.
+///
+/// # Errors
+/// See the [module docs](self#errors).
+pub fn load_gltf(path: &Path) -> Result<Scene, LoadError> {
+    load_gltf_with_report(path).map(|(scene, _)| scene)
+}
+
+/// Loads a glTF 2.0 file like [`load_gltf`], and reports what was skipped or ignored.
+///
+/// # Errors
+/// See the [module docs](self#errors).
+pub fn load_gltf_with_report(path: &Path) -> Result<(Scene, GltfReport), LoadError> {
+    let loaded = file::load(path)?;
+    let doc = &loaded.document;
+    let mut report = GltfReport::default();
+    let labels = |names: Vec<Option<&str>>| labels(&names);
+    let node_names = labels(doc.nodes().map(|n| n.name()).collect());
+    let mesh_names = labels(doc.meshes().map(|m| m.name()).collect());
+    let material_names = labels(doc.materials().map(|m| m.name()).collect());
+
+    let mut builder = Scene::builder();
+    for (material, name) in doc.materials().zip(&material_names) {
+        let (pbr, notes) = Pbr::read(path, &format!("material \"{name}\""), &material)?;
+        report.ignored.extend(notes);
+        builder = builder.material(name.clone(), pbr.to_material());
+    }
+
+    let mut walk = Walk {
+        path,
+        buffers: &loaded.buffers,
+        json: doc.as_json(),
+        node_names: &node_names,
+        mesh_names: &mesh_names,
+        material_names: &material_names,
+        report: &mut report,
+        objects: Vec::new(),
+        object_names: HashSet::new(),
+        lights: Vec::new(),
+        camera: None,
+        uses_default: false,
+        triangles: 0,
+    };
+    check_forest(path, doc, &node_names)?;
+    let roots: Vec<gltf::Node<'_>> = match doc.default_scene().or_else(|| doc.scenes().next()) {
+        Some(scene) => scene.nodes().collect(),
+        None => {
+            let children: HashSet<usize> = doc
+                .nodes()
+                .flat_map(|n| n.children().map(|c| c.index()))
+                .collect();
+            doc.nodes()
+                .filter(|n| !children.contains(&n.index()))
+                .collect()
+        }
+    };
+    walk.run(roots)?;
+    let Walk {
+        objects,
+        lights,
+        camera,
+        uses_default,
+        ..
+    } = walk;
+
+    if uses_default {
+        builder = builder.material(DEFAULT_MATERIAL, Pbr::DEFAULT.to_material());
+    }
+    for object in objects {
+        builder = builder.object(object);
+    }
+    for light in lights {
+        builder = builder.light(light);
+    }
+    let scene_error = |source| LoadError::Scene {
+        path: path.to_path_buf(),
+        source,
+    };
+    let scene = match camera {
+        Some(camera) => builder.camera(camera).build().map_err(scene_error)?,
+        None => {
+            // A placeholder to build with; the framing camera needs the built scene's bounds
+            // (transforms applied, degenerate faces dropped), which are never empty.
+            let placeholder = Camera::new(Vec3::Z, Vec3::ZERO, Vec3::Y, 40.0, [RESOLUTION; 2]);
+            let scene = builder.camera(placeholder).build().map_err(scene_error)?;
+            let framing = Camera::framing(scene.bounds(), [RESOLUTION; 2]);
+            scene.with_camera(framing).map_err(scene_error)?
+        }
+    };
+    Ok((scene, report))
+}
+
+/// Checks that the nodes form a forest (glTF's rule): no node has two parents, and every
+/// node is reached from a node without a parent (else it lies on a cycle). O(nodes).
+fn check_forest(path: &Path, doc: &gltf::Document, names: &[String]) -> Result<(), LoadError> {
+    let n = doc.nodes().len();
+    let mut parents = vec![0usize; n];
+    for node in doc.nodes() {
+        for c in node.children() {
+            parents[c.index()] += 1;
+            if parents[c.index()] > 1 {
+                return Err(invalid(
+                    path,
+                    format!("node \"{}\"", names[c.index()]),
+                    "children",
+                    "the node has two parents: glTF nodes form trees",
+                ));
+            }
+        }
+    }
+    let mut reached = vec![false; n];
+    let mut stack: Vec<gltf::Node<'_>> = doc.nodes().filter(|c| parents[c.index()] == 0).collect();
+    while let Some(node) = stack.pop() {
+        reached[node.index()] = true;
+        stack.extend(node.children());
+    }
+    match reached.iter().position(|r| !r) {
+        Some(i) => Err(invalid(
+            path,
+            format!("node \"{}\"", names[i]),
+            "children",
+            "the node is its own ancestor: glTF nodes form trees",
+        )),
+        None => Ok(()),
+    }
+}
+
+/// Unique labels for the objects of one kind (see the module docs).
+fn labels(names: &[Option<&str>]) -> Vec<String> {
+    let mut count = std::collections::HashMap::new();
+    for name in names.iter().flatten() {
+        *count.entry(*name).or_insert(0usize) += 1;
+    }
+    names
+        .iter()
+        .enumerate()
+        .map(|(i, name)| match name {
+            Some(n) if !n.is_empty() => {
+                let unique = count[n] == 1;
+                if unique && !n.starts_with('#') {
+                    (*n).to_string()
+                } else {
+                    format!("{n}#{i}")
+                }
+            }
+            _ => format!("#{i}"),
+        })
+        .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn labels_are_unique() {
+        let l = labels(&[Some("a"), None, Some("a"), Some("#1"), Some("b"), Some("")]);
+        assert_eq!(l, ["a#0", "#1", "a#2", "#1#3", "b", "#5"]);
+    }
+}

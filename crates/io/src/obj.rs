@@ -1,0 +1,619 @@
+//! Wavefront OBJ with MTL, read through `tobj`: [`load_obj`] (a whole scene) and the mesh
+//! loader of the TOML format.
+//!
+//! Files are read by this crate (bounded, see [`crate::MAX_FILE_BYTES`]) and handed to
+//! `tobj::load_obj_buf`; before that, a line-by-line check gives the errors `tobj` does not
+//! (or would give without a line): faces with fewer than three vertices, face indices that
+//! are 0 or refer to vertices not yet defined, NaN or infinite coordinates, colour statements
+//! without three numbers, a `usemtl` naming a material no MTL defines. Polygons are
+//! triangulated as fans `(v₀, vᵢ, vᵢ₊₁)`; points (`p`) and lines (`l`) are not surfaces and are
+//! skipped. Vertices are never merged. In [`load_obj`] each model lists the vertices its faces
+//! use, in first-use order (`tobj`'s layout); the mesh of the TOML format's `mesh` key keeps
+//! the file's own layout: every `v` in file order, faces by their indices, so that a mesh
+//! written by [`crate::write_toml`] reads back identical.
+//!
+//! The MTL mapping is documented on [`load_obj`].
+
+use std::cell::RefCell;
+use std::io::{BufRead, Read};
+use std::path::{Path, PathBuf};
+
+use glam::Vec3;
+use strahl_scene::{Camera, Material, Mesh, ObjectDesc, Scene};
+
+use crate::LoadError;
+use crate::error::read_file;
+
+/// The name and material given to OBJ models without a material: a Lambertian grey, ρ = 0.5.
+pub const DEFAULT_MATERIAL: (&str, Material) = (
+    "default",
+    Material {
+        diffuse: Vec3::splat(0.5),
+        specular: Vec3::ZERO,
+        shininess: 0.0,
+        mirror: Vec3::ZERO,
+        transmission: Vec3::ZERO,
+        ior: 1.0,
+        gloss: 0.0,
+        emission: Vec3::ZERO,
+    },
+);
+
+/// The resolution of the camera an OBJ scene is given.
+pub const OBJ_RESOLUTION: [u32; 2] = [512, 512];
+
+/// Loads the OBJ file `path` with its MTL files as a scene: one object per OBJ object or group
+/// (named after it; a repeated name gets `~2`, `~3`, …) with the vertices its faces use in
+/// first-use order, the MTL materials mapped as below (in the order of the MTL files, then
+/// [`DEFAULT_MATERIAL`] if a model has none), and the camera [`Camera::framing`] the scene's
+/// bounds at [`OBJ_RESOLUTION`].
+///
+/// # MTL → [`Material`]
+///
+/// With `T` the transmission: `Tf r g b` if given, else `(1 − d)·(1, 1, 1)` if `d` is given,
+/// else `Tr·(1, 1, 1)` if `Tr` is given, else 0; `d` wins over `Tr` when both appear.
+///
+/// | `illum` | diffuse | specular, shininess | mirror | transmission |
+/// | --- | --- | --- | --- | --- |
+/// | absent, 2, 10 | `Kd` | `Ks`, `Ns` | 0 | `T` |
+/// | 0, 1 | `Kd` | 0, 0 (`Ks` ignored) | 0 | `T` |
+/// | 3, 4, 5, 6, 7, 8, 9 | `Kd` | 0, 0 | `Ks` | `T` |
+///
+/// Always: `Ni` → ior (default 1, must be > 0), `Ke` → emission (≥ 0); absent colours are 0.
+/// Values are checked, not clamped: `Kd` must lie in [0, 1), `Ks`, `Tf`, `d` and `Tr` in
+/// [0, 1], `Ns` ≥ 0, `illum` in 0–10, all finite. `Ka` (strahl's ambient term is the scene's
+/// `ambient · diffuse`), texture maps and unknown statements are ignored. A model without a
+/// material gets [`DEFAULT_MATERIAL`], a grey of ρ = 0.5.
+///
+/// # Errors
+/// [`LoadError::Io`] if the OBJ or an MTL file it names cannot be read; [`LoadError::Limits`]
+/// if one is too large; [`LoadError::Syntax`] (with the line) for a statement that cannot be
+/// parsed; [`LoadError::Invalid`] for a value out of range (the table is `line N` or
+/// `newmtl NAME`, the key the statement); [`LoadError::Scene`] if there is no surface.
+pub fn load_obj(path: &Path) -> Result<Scene, LoadError> {
+    let parsed = parse(path, true)?;
+    let mut builder = Scene::builder().camera(Camera::new(
+        Vec3::Z,
+        Vec3::ZERO,
+        Vec3::Y,
+        40.0,
+        OBJ_RESOLUTION,
+    ));
+    let mut names: Vec<String> = Vec::new();
+    let context = format!("material library of {}", path.display());
+    for (file, m) in &parsed.materials {
+        let table = format!("newmtl {}", m.name);
+        if names.contains(&m.name) {
+            let e = invalid(file, &table, "newmtl", "the material is defined twice");
+            return Err(with_context(e, &context));
+        }
+        names.push(m.name.clone());
+        let mapped = material(file, m).map_err(|e| with_context(e, &context))?;
+        builder = builder.material(m.name.clone(), mapped);
+    }
+    let mut default = None;
+    let mut objects: Vec<String> = Vec::new();
+    for model in &parsed.models {
+        if model.mesh.indices.is_empty() {
+            continue;
+        }
+        let name = unique(&model.name, &objects);
+        objects.push(name.clone());
+        let material = match model.mesh.material_id {
+            Some(i) => parsed.materials[i].1.name.clone(),
+            None => default
+                .get_or_insert_with(|| unique(DEFAULT_MATERIAL.0, &names))
+                .clone(),
+        };
+        let mesh = mesh(path, &name, &model.mesh)?;
+        builder = builder.object(ObjectDesc::mesh(name, mesh, material));
+    }
+    if let Some(name) = default {
+        builder = builder.material(name, DEFAULT_MATERIAL.1);
+    }
+    let scene_err = |source| LoadError::Scene {
+        path: path.to_path_buf(),
+        source,
+    };
+    let scene = builder.build().map_err(scene_err)?;
+    let camera = Camera::framing(scene.bounds(), OBJ_RESOLUTION);
+    scene.with_camera(camera).map_err(scene_err)
+}
+
+/// Loads the OBJ file `path` as one mesh, for the `mesh` key of the TOML format: every `v` in
+/// file order (also those no face uses) and every face (of all objects and groups, polygons
+/// fan-triangulated) by its indices; the file is parsed by `tobj` too, so that it is accepted
+/// or rejected as by [`load_obj`]. Its MTL files are not read.
+///
+/// # Errors
+/// As [`load_obj`], without the MTL errors.
+pub(crate) fn load_obj_mesh(path: &Path) -> Result<Mesh, LoadError> {
+    let parsed = parse(path, false)?;
+    Ok(Mesh::new(parsed.scan.positions, parsed.scan.faces))
+}
+
+/// What `tobj` read: the models, and the materials with the MTL file of each.
+struct Parsed {
+    models: Vec<tobj::Model>,
+    materials: Vec<(PathBuf, tobj::Material)>,
+    /// The same geometry in file order.
+    scan: Scan,
+}
+
+/// Reads and parses `path`; the MTL files too when `with_materials`.
+fn parse(path: &Path, with_materials: bool) -> Result<Parsed, LoadError> {
+    let bytes = read_file(path)?;
+    let text = utf8(path, bytes)?;
+    let scan = scan_obj(path, &text)?;
+    let dir = path.parent().unwrap_or(Path::new(""));
+    // The first error of an MTL file (tobj's loader can only return tobj's own error), and
+    // the materials read so far with their files.
+    let failure: RefCell<Option<LoadError>> = RefCell::new(None);
+    let loaded: RefCell<Vec<(PathBuf, tobj::Material)>> = RefCell::new(Vec::new());
+    let load_mtl = |name: &Path| -> tobj::MTLLoadResult {
+        if !with_materials {
+            return Ok((Vec::new(), Default::default()));
+        }
+        let file = dir.join(name);
+        let context = format!("material library of {}", path.display());
+        match read_mtl(&file).map_err(|e| with_context(e, &context)) {
+            Ok((materials, map)) => {
+                loaded
+                    .borrow_mut()
+                    .extend(materials.iter().map(|m| (file.clone(), m.clone())));
+                Ok((materials, map))
+            }
+            Err(e) => {
+                failure.borrow_mut().get_or_insert(e);
+                Err(tobj::LoadError::GenericFailure)
+            }
+        }
+    };
+    let options = tobj::LoadOptions {
+        triangulate: true,
+        single_index: false,
+        ignore_points: true,
+        ignore_lines: true,
+    };
+    // tobj reads `l a b c` as a triangle: blank out line statements (keeping the line count).
+    let is_line = |l: &str| l.split_whitespace().next() == Some("l");
+    let text = if text.lines().any(is_line) {
+        let kept: Vec<&str> = text
+            .lines()
+            .map(|l| if is_line(l) { "#" } else { l })
+            .collect();
+        kept.join("\n")
+    } else {
+        text
+    };
+    let mut reader = Tracked::new(text.as_bytes());
+    let result = tobj::load_obj_buf(&mut reader, &options, load_mtl);
+    if let Some(e) = failure.into_inner() {
+        return Err(e);
+    }
+    let (models, _) = result.map_err(|e| tobj_error(path, &reader, e))?;
+    let materials = loaded.into_inner();
+    if with_materials {
+        for (line, name) in &scan.uses {
+            if !materials.iter().any(|(_, m)| &m.name == name) {
+                return Err(invalid(
+                    path,
+                    &format!("line {line}"),
+                    "usemtl",
+                    format!("no MTL file of this OBJ defines the material {name:?}"),
+                ));
+            }
+        }
+    }
+    Ok(Parsed {
+        models,
+        materials,
+        scan,
+    })
+}
+
+/// Reads and parses one MTL file.
+fn read_mtl(path: &Path) -> Result<MtlMaterials, LoadError> {
+    let text = utf8(path, read_file(path)?)?;
+    check_mtl(path, &text)?;
+    let mut reader = Tracked::new(text.as_bytes());
+    let result = tobj::load_mtl_buf(&mut reader);
+    result.map_err(|e| tobj_error(path, &reader, e))
+}
+
+/// The materials of an MTL file and their index by name, as `tobj` gives them.
+type MtlMaterials = (
+    Vec<tobj::Material>,
+    std::collections::HashMap<String, usize>,
+);
+
+/// The scene model's mesh of a `tobj` model, with finite positions.
+fn mesh(path: &Path, object: &str, m: &tobj::Mesh) -> Result<Mesh, LoadError> {
+    let positions: Vec<Vec3> = m
+        .positions
+        .chunks_exact(3)
+        .map(|p| Vec3::new(p[0], p[1], p[2]))
+        .collect();
+    if let Some((k, p)) = positions.iter().enumerate().find(|(_, p)| !p.is_finite()) {
+        return Err(invalid(
+            path,
+            &format!("object {object:?}"),
+            "v",
+            format!("vertex {} (in first-use order) is not finite: {p}", k + 1),
+        ));
+    }
+    let indices = m
+        .indices
+        .chunks_exact(3)
+        .map(|f| [f[0], f[1], f[2]])
+        .collect();
+    Ok(Mesh::new(positions, indices))
+}
+
+/// The material of an MTL entry (see the module docs for the mapping).
+fn material(file: &Path, m: &tobj::Material) -> Result<Material, LoadError> {
+    let table = format!("newmtl {}", m.name);
+    let err = |key: &str, msg: String| invalid(file, &table, key, msg);
+    let check = |key: &str, v: f32, hi: f32, open: bool| -> Result<f32, LoadError> {
+        let above = if open { v >= hi } else { v > hi };
+        if !v.is_finite() || v < 0.0 || above {
+            let range = match (hi.is_finite(), open) {
+                (false, _) => "[0, ∞)".to_string(),
+                (true, true) => format!("[0, {hi})"),
+                (true, false) => format!("[0, {hi}]"),
+            };
+            return Err(err(key, format!("{v} is outside {range}")));
+        }
+        Ok(v)
+    };
+    let rgb = |key: &str, v: Option<[f32; 3]>, hi: f32, open: bool| -> Result<Vec3, LoadError> {
+        let v = v.unwrap_or([0.0; 3]);
+        for c in v {
+            check(key, c, hi, open)?;
+        }
+        Ok(Vec3::from_array(v))
+    };
+    let illum = m.illumination_model.unwrap_or(2);
+    if illum > 10 {
+        return Err(err(
+            "illum",
+            format!("{illum} is not an illumination model (0–10)"),
+        ));
+    }
+    let diffuse = rgb("Kd", m.diffuse, 1.0, true)?;
+    let ks = rgb("Ks", m.specular, 1.0, false)?;
+    let ns = check("Ns", m.shininess.unwrap_or(0.0), f32::INFINITY, false)?;
+    let emission = rgb("Ke", m.emissive, f32::INFINITY, false)?;
+    let ior = m.optical_density.unwrap_or(1.0);
+    if !(ior.is_finite() && ior > 0.0) {
+        return Err(err(
+            "Ni",
+            format!("{ior} is not a positive index of refraction"),
+        ));
+    }
+    let transmission = if let Some(tf) = m.unknown_param.get("Tf") {
+        rgb(
+            "Tf",
+            Some(numbers3(tf).unwrap_or([f32::NAN; 3])),
+            1.0,
+            false,
+        )?
+    } else if let Some(d) = m.dissolve {
+        Vec3::splat(1.0 - check("d", d, 1.0, false)?)
+    } else if let Some(tr) = m.unknown_param.get("Tr") {
+        let tr = tr.trim().parse::<f32>().unwrap_or(f32::NAN);
+        Vec3::splat(check("Tr", tr, 1.0, false)?)
+    } else {
+        Vec3::ZERO
+    };
+    let (specular, shininess, mirror) = match illum {
+        0 | 1 => (Vec3::ZERO, 0.0, Vec3::ZERO),
+        3..=9 => (Vec3::ZERO, 0.0, ks),
+        _ => (ks, ns, Vec3::ZERO),
+    };
+    Ok(Material {
+        diffuse,
+        specular,
+        shininess,
+        mirror,
+        transmission,
+        ior,
+        gloss: 0.0,
+        emission,
+    })
+}
+
+/// Three numbers separated by white space.
+fn numbers3(s: &str) -> Option<[f32; 3]> {
+    let v: Vec<f32> = s
+        .split_whitespace()
+        .map(str::parse)
+        .collect::<Result<_, _>>()
+        .ok()?;
+    v.try_into().ok()
+}
+
+/// The geometry of an OBJ file in file order, and its `usemtl` statements.
+#[derive(Default)]
+struct Scan {
+    /// Every `v`, in file order (divided by `w` where one is given).
+    positions: Vec<Vec3>,
+    /// Every face, fan-triangulated, by 0-based index into `positions`.
+    faces: Vec<[u32; 3]>,
+    /// The `usemtl` statements: (line, material name).
+    uses: Vec<(usize, String)>,
+}
+
+/// Reads the positions and faces in file order and checks what `tobj` does not check (or
+/// would not report with a line).
+fn scan_obj(path: &Path, text: &str) -> Result<Scan, LoadError> {
+    let mut counts = [0usize; 3]; // v, vt, vn defined so far
+    let mut scan = Scan::default();
+    for (i, line) in text.lines().enumerate() {
+        let n = i + 1;
+        let mut words = line.split_whitespace();
+        match words.next() {
+            Some("v") => {
+                counts[0] += 1;
+                let words: Vec<&str> = words.collect();
+                let parsed: Option<Vec<f32>> = words.iter().map(|w| w.parse().ok()).collect();
+                let p = match parsed {
+                    Some(p) if p.len() == 3 || p.len() == 6 => Vec3::new(p[0], p[1], p[2]),
+                    Some(p) if p.len() == 4 && p[3] != 0.0 => Vec3::new(p[0], p[1], p[2]) / p[3],
+                    _ => {
+                        return Err(syntax(
+                            path,
+                            n,
+                            "`v` needs three numbers x y z (and an optional w ≠ 0 or r g b)",
+                        ));
+                    }
+                };
+                if !p.is_finite() {
+                    return Err(invalid(
+                        path,
+                        &format!("line {n}"),
+                        "v",
+                        format!("the vertex `{}` is not finite", words.join(" ")),
+                    ));
+                }
+                scan.positions.push(p);
+            }
+            Some("vt") => counts[1] += 1,
+            Some("vn") => counts[2] += 1,
+            Some("f") => {
+                let corners: Vec<&str> = words.collect();
+                if corners.len() < 3 {
+                    return Err(syntax(path, n, "a face needs at least three vertices"));
+                }
+                let mut face = Vec::with_capacity(corners.len());
+                for c in corners {
+                    face.push(corner(path, n, c, counts)?);
+                }
+                scan.faces
+                    .extend((2..face.len()).map(|k| [face[0], face[k - 1], face[k]]));
+            }
+            Some("usemtl") => {
+                let name = line.trim().get(6..).unwrap_or("").trim();
+                if name.is_empty() {
+                    return Err(syntax(path, n, "`usemtl` needs a material name"));
+                }
+                scan.uses.push((n, name.to_string()));
+            }
+            _ => {}
+        }
+    }
+    if scan.positions.len() > u32::MAX as usize {
+        return Err(LoadError::Limits {
+            path: path.to_path_buf(),
+            what: "vertices".into(),
+            value: scan.positions.len() as u64,
+            limit: u64::from(u32::MAX),
+        });
+    }
+    Ok(scan)
+}
+
+/// Checks one face corner `v`, `v/vt`, `v//vn` or `v/vt/vn` of line `n` against the numbers of
+/// positions, texture coordinates and normals defined before it; returns the 0-based vertex.
+fn corner(path: &Path, n: usize, corner: &str, counts: [usize; 3]) -> Result<u32, LoadError> {
+    let parts: Vec<&str> = corner.split('/').collect();
+    if parts.len() > 3 || parts[0].is_empty() {
+        return Err(syntax(path, n, format!("malformed face vertex `{corner}`")));
+    }
+    let mut vertex = 0;
+    let kinds = ["vertex", "texture coordinate", "normal"];
+    for (j, ((part, count), what)) in parts.iter().zip(counts).zip(kinds).enumerate() {
+        if part.is_empty() {
+            continue;
+        }
+        let Ok(k) = part.parse::<i64>() else {
+            return Err(syntax(path, n, format!("malformed face vertex `{corner}`")));
+        };
+        if k == 0 || k.unsigned_abs() > count as u64 {
+            return Err(invalid(
+                path,
+                &format!("line {n}"),
+                "f",
+                format!(
+                    "`{corner}` refers to {what} {k}, but {count} {what}(s) precede it \
+                     (OBJ indices start at 1; negative ones count back)"
+                ),
+            ));
+        }
+        if j == 0 {
+            let index = if k > 0 { k - 1 } else { count as i64 + k };
+            vertex = index as u32;
+        }
+    }
+    Ok(vertex)
+}
+
+/// Checks the MTL statements that `tobj` would misread (or report without a line).
+fn check_mtl(path: &Path, text: &str) -> Result<(), LoadError> {
+    for (i, line) in text.lines().enumerate() {
+        let n = i + 1;
+        let mut words = line.split_whitespace();
+        let Some(key) = words.next() else { continue };
+        let rest: Vec<&str> = words.collect();
+        let numbers = |k: usize| rest.len() == k && rest.iter().all(|w| w.parse::<f32>().is_ok());
+        match key {
+            "Ka" | "Kd" | "Ks" | "Ke" | "Tf" if !numbers(3) => {
+                return Err(syntax(
+                    path,
+                    n,
+                    format!("`{key}` needs three numbers r g b"),
+                ));
+            }
+            "Ns" | "Ni" | "d" | "Tr" if !numbers(1) => {
+                return Err(syntax(path, n, format!("`{key}` needs one number")));
+            }
+            "illum" if !(rest.len() == 1 && rest[0].parse::<u8>().is_ok()) => {
+                return Err(syntax(path, n, "`illum` needs an integer 0–10"));
+            }
+            "newmtl" if rest.is_empty() => {
+                return Err(syntax(path, n, "`newmtl` needs a name"));
+            }
+            _ => {}
+        }
+    }
+    Ok(())
+}
+
+/// A `tobj` error with the file and the line it was read at.
+fn tobj_error(path: &Path, reader: &Tracked<'_>, e: tobj::LoadError) -> LoadError {
+    use tobj::LoadError as T;
+    let line = reader.line();
+    let message = match e {
+        T::FaceVertexOutOfBounds
+        | T::FaceTexCoordOutOfBounds
+        | T::FaceNormalOutOfBounds
+        | T::FaceColorOutOfBounds => {
+            format!("{e} (in the object that ends at line {line})")
+        }
+        _ => format!("line {line}: {e}"),
+    };
+    LoadError::Syntax {
+        path: path.to_path_buf(),
+        message,
+    }
+}
+
+/// The text of a file, or a syntax error if it is not UTF-8.
+fn utf8(path: &Path, bytes: Vec<u8>) -> Result<String, LoadError> {
+    String::from_utf8(bytes).map_err(|e| LoadError::Syntax {
+        path: path.to_path_buf(),
+        message: format!(
+            "not UTF-8 text (invalid byte at offset {})",
+            e.utf8_error().valid_up_to()
+        ),
+    })
+}
+
+/// `e` with `context` (e.g. which object of which scene file) added to its message; the kind and
+/// the file it names stay.
+pub(crate) fn with_context(e: LoadError, context: &str) -> LoadError {
+    match e {
+        LoadError::Io { path, source } => LoadError::Io {
+            path,
+            source: std::io::Error::new(source.kind(), format!("{context}: {source}")),
+        },
+        LoadError::Syntax { path, message } => LoadError::Syntax {
+            path,
+            message: format!("{message} ({context})"),
+        },
+        LoadError::Invalid {
+            path,
+            table,
+            key,
+            message,
+        } => LoadError::Invalid {
+            path,
+            table,
+            key,
+            message: format!("{message} ({context})"),
+        },
+        LoadError::Limits {
+            path,
+            what,
+            value,
+            limit,
+        } => LoadError::Limits {
+            path,
+            what: format!("{what} ({context})"),
+            value,
+            limit,
+        },
+        other => other,
+    }
+}
+
+/// A syntax error at line `n`.
+fn syntax(path: &Path, n: usize, message: impl std::fmt::Display) -> LoadError {
+    LoadError::Syntax {
+        path: path.to_path_buf(),
+        message: format!("line {n}: {message}"),
+    }
+}
+
+/// An invalid value.
+fn invalid(path: &Path, table: &str, key: &str, message: impl Into<String>) -> LoadError {
+    LoadError::Invalid {
+        path: path.to_path_buf(),
+        table: table.into(),
+        key: key.into(),
+        message: message.into(),
+    }
+}
+
+/// `name`, or `name~2`, `name~3`, … if `taken` has it.
+fn unique(name: &str, taken: &[String]) -> String {
+    let mut candidate = name.to_string();
+    let mut k = 1;
+    while taken.contains(&candidate) {
+        k += 1;
+        candidate = format!("{name}~{k}");
+    }
+    candidate
+}
+
+/// A reader over a byte slice that knows how far it has been read (for line numbers).
+struct Tracked<'a> {
+    data: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Tracked<'a> {
+    fn new(data: &'a [u8]) -> Self {
+        Self { data, pos: 0 }
+    }
+
+    /// The line of the last byte read (1-based).
+    fn line(&self) -> usize {
+        let read = &self.data[..self.pos];
+        let newlines = read.iter().filter(|&&b| b == b'\n').count();
+        if read.last() == Some(&b'\n') {
+            newlines
+        } else {
+            newlines + 1
+        }
+    }
+}
+
+impl Read for Tracked<'_> {
+    fn read(&mut self, buf: &mut [u8]) -> std::io::Result<usize> {
+        let n = buf.len().min(self.data.len() - self.pos);
+        buf[..n].copy_from_slice(&self.data[self.pos..self.pos + n]);
+        self.pos += n;
+        Ok(n)
+    }
+}
+
+impl BufRead for Tracked<'_> {
+    fn fill_buf(&mut self) -> std::io::Result<&[u8]> {
+        Ok(&self.data[self.pos..])
+    }
+
+    fn consume(&mut self, amount: usize) {
+        self.pos = (self.pos + amount).min(self.data.len());
+    }
+}
