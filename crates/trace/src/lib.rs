@@ -1,4 +1,28 @@
-//! Whitted and distributed ray tracing for strahl.
+//! Ray tracing for strahl.
 //!
-//! This crate is a placeholder in the workspace's dependency graph: it compiles and holds no API
-//! yet. The issue "Whitted ray tracer" and "Distributed ray tracing" fills it; see `ARCHITECTURE.md` for where it sits.
+//! - [`Whitted`]: recursive ray tracing (Whitted 1980): shadow rays, the Phong local model,
+//!   ideal reflection and refraction (Snell, total internal reflection, optional Fresnel
+//!   weighting), the ray tree with maximum depth and adaptive depth control (Hall and Greenberg
+//!   1983), supersampling with grid, random, jittered and Poisson-disk patterns, and adaptive
+//!   supersampling;
+//! - [`Render`], [`RenderStats`]: the film and what it took (rays by kind, stop reasons, time);
+//! - [`RayTree`]: every ray of one pixel sample, as JSON or OBJ lines;
+//! - [`Control`]: progress callback and cancellation; the library never prints;
+//! - [`optics`]: reflection, refraction and the Fresnel equations.
+//!
+//! Renders are bit-identical for any number of threads: every pixel's samples depend on the
+//! pixel alone. Geometry comes through [`strahl_geometry::Intersect`], built over
+//! [`strahl_scene::Scene::primitives`] in order (the facade and the CLI use
+//! `strahl_bvh::Accelerator`).
+
+pub mod optics;
+mod render;
+mod stats;
+mod tree;
+mod view;
+mod whitted;
+
+pub use render::{Cancelled, Control, Progress, Render};
+pub use stats::{RayCounts, RenderStats, StopCounts};
+pub use tree::{RayKind, RayNode, RayTree, Stop};
+pub use whitted::{Adaptive, Whitted};

@@ -1,0 +1,271 @@
+//! The image loop shared by the tracers: tiles rendered in parallel into a film, each pixel's
+//! samples a function of the pixel alone, so the image is bit-identical for any thread count
+//! and tile order; progress reported through a callback, and cancellation.
+
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::time::Instant;
+
+use glam::{UVec2, Vec2, Vec3};
+use strahl_geometry::{Intersect, Ray};
+use strahl_sampling::PixelPattern;
+use strahl_scene::{Film, FilmTile, Scene, TileRect};
+
+use crate::stats::RenderStats;
+use crate::tree::{RayKind, RayTree};
+use crate::view::View;
+use crate::whitted::{Adaptive, Trace, Whitted};
+
+/// How far a render has come: tiles done out of all.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Progress {
+    /// Tiles finished.
+    pub tiles_done: usize,
+    /// Tiles in the image.
+    pub tiles_total: usize,
+}
+
+/// How a caller follows and stops a render. The library never prints.
+#[derive(Clone, Copy, Default)]
+pub struct Control<'a> {
+    /// Called after each finished tile (from the rendering threads).
+    pub progress: Option<&'a (dyn Fn(Progress) + Sync)>,
+    /// Set to true to stop the render; tiles in flight finish.
+    pub cancel: Option<&'a AtomicBool>,
+}
+
+impl std::fmt::Debug for Control<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Control")
+            .field("progress", &self.progress.is_some())
+            .field("cancel", &self.cancel)
+            .finish()
+    }
+}
+
+/// The render was cancelled; what was done so far is in `partial`.
+#[derive(Debug)]
+pub struct Cancelled {
+    /// The tiles finished before the cancellation.
+    pub partial: Box<Render>,
+}
+
+/// A finished render.
+#[derive(Clone, Debug)]
+pub struct Render {
+    /// The accumulated radiance.
+    pub film: Film,
+    /// What it took.
+    pub stats: RenderStats,
+}
+
+impl Whitted {
+    /// Renders `scene` through `geometry`, which must have been built over
+    /// `scene.primitives()` in that order (e.g. `strahl_bvh::Accelerator::new`).
+    ///
+    /// # Panics
+    /// If `samples_per_pixel` is 0.
+    #[must_use]
+    pub fn render(&self, scene: &Scene, geometry: &dyn Intersect) -> Render {
+        match self.render_with(scene, geometry, &Control::default()) {
+            Ok(r) => r,
+            Err(c) => *c.partial,
+        }
+    }
+
+    /// [`Whitted::render`] with progress reports and cancellation.
+    ///
+    /// # Errors
+    /// [`Cancelled`] (with the partial film) if `control.cancel` was set.
+    ///
+    /// # Panics
+    /// If `samples_per_pixel` is 0.
+    pub fn render_with(
+        &self,
+        scene: &Scene,
+        geometry: &dyn Intersect,
+        control: &Control<'_>,
+    ) -> Result<Render, Cancelled> {
+        let start = Instant::now();
+        let view = View::new(scene, geometry);
+        let cam = scene.camera();
+        let mut film = Film::new(cam.width(), cam.height());
+        let pattern = PixelPattern::new(self.pattern, self.samples_per_pixel, self.seed);
+        let rects: Vec<TileRect> = film.tiles(self.tile_size.max(1)).collect();
+        let done = AtomicUsize::new(0);
+        let total = rects.len();
+        let cancelled = || control.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
+        let tile = |rect: &TileRect| -> Option<(FilmTile, RenderStats)> {
+            if cancelled() {
+                return None;
+            }
+            let mut out = FilmTile::new(*rect);
+            let mut stats = RenderStats::default();
+            let mut offsets = vec![Vec2::ZERO; pattern.samples_per_pixel() as usize];
+            for y in rect.y0..rect.y0 + rect.height {
+                for x in rect.x0..rect.x0 + rect.width {
+                    match self.adaptive {
+                        None => {
+                            pattern.fill(UVec2::new(x, y), &mut offsets);
+                            for o in &offsets {
+                                let l = self.sample(
+                                    &view,
+                                    Vec2::new(x as f32, y as f32) + *o,
+                                    &mut stats,
+                                    None,
+                                );
+                                out.add_sample(x, y, l);
+                            }
+                        }
+                        Some(a) => {
+                            let l = self.adaptive_pixel(
+                                &view,
+                                a,
+                                Vec2::new(x as f32, y as f32),
+                                &mut stats,
+                            );
+                            out.add_sample(x, y, l);
+                        }
+                    }
+                }
+            }
+            let k = done.fetch_add(1, Ordering::Relaxed) + 1;
+            if let Some(p) = control.progress {
+                p(Progress {
+                    tiles_done: k,
+                    tiles_total: total,
+                });
+            }
+            Some((out, stats))
+        };
+        #[cfg(feature = "parallel")]
+        let tiles: Vec<Option<(FilmTile, RenderStats)>> = {
+            use rayon::prelude::*;
+            rects.par_iter().map(tile).collect()
+        };
+        #[cfg(not(feature = "parallel"))]
+        let tiles: Vec<Option<(FilmTile, RenderStats)>> = rects.iter().map(tile).collect();
+        let mut stats = RenderStats::default();
+        let mut complete = true;
+        for t in tiles {
+            match t {
+                Some((t, s)) => {
+                    film.merge(&t);
+                    stats += s;
+                }
+                None => complete = false,
+            }
+        }
+        stats.wall_seconds = start.elapsed().as_secs_f64();
+        let render = Render { film, stats };
+        if complete {
+            Ok(render)
+        } else {
+            Err(Cancelled { partial: Box::new(render) })
+        }
+    }
+
+    /// The radiance of one eye ray through film position `film` (pixel units).
+    fn sample(
+        &self,
+        view: &View<'_>,
+        film: Vec2,
+        stats: &mut RenderStats,
+        tree: Option<&mut RayTree>,
+    ) -> Vec3 {
+        let ray: Ray = view.scene.camera().ray(film, Vec2::ZERO, 0.0);
+        stats.rays.primary += 1;
+        stats.samples += 1;
+        let mut cx = Trace { stats, tree };
+        self.trace(view, &ray, 0, Vec3::ONE, RayKind::Primary, None, &mut cx)
+    }
+
+    /// Adaptive supersampling of the pixel with top-left corner `p`.
+    fn adaptive_pixel(
+        &self,
+        view: &View<'_>,
+        a: Adaptive,
+        p: Vec2,
+        stats: &mut RenderStats,
+    ) -> Vec3 {
+        let at = |o: Vec2, stats: &mut RenderStats| self.sample(view, p + o, stats, None);
+        let c = [
+            at(Vec2::ZERO, stats),
+            at(Vec2::X, stats),
+            at(Vec2::Y, stats),
+            at(Vec2::ONE, stats),
+        ];
+        self.refine(view, a, p, Vec2::ZERO, 1.0, c, 0, stats)
+    }
+
+    /// The mean over the square at `o` of side `s` (relative to the pixel corner `p`) whose
+    /// corner radiances (top-left, top-right, bottom-left, bottom-right) are `c`.
+    #[allow(clippy::too_many_arguments)]
+    fn refine(
+        &self,
+        view: &View<'_>,
+        a: Adaptive,
+        p: Vec2,
+        o: Vec2,
+        s: f32,
+        c: [Vec3; 4],
+        level: u32,
+        stats: &mut RenderStats,
+    ) -> Vec3 {
+        let mean = (c[0] + c[1] + c[2] + c[3]) * 0.25;
+        let spread = c
+            .iter()
+            .map(|x| (*x - mean).abs().max_element())
+            .fold(0.0f32, f32::max);
+        if level >= a.max_level || spread.is_nan() || spread <= a.threshold {
+            return mean;
+        }
+        let h = s * 0.5;
+        let at = |q: Vec2, stats: &mut RenderStats| self.sample(view, p + o + q, stats, None);
+        let top = at(Vec2::new(h, 0.0), stats);
+        let left = at(Vec2::new(0.0, h), stats);
+        let mid = at(Vec2::new(h, h), stats);
+        let right = at(Vec2::new(s, h), stats);
+        let bottom = at(Vec2::new(h, s), stats);
+        let quads = [
+            (Vec2::ZERO, [c[0], top, left, mid]),
+            (Vec2::new(h, 0.0), [top, c[1], mid, right]),
+            (Vec2::new(0.0, h), [left, mid, c[2], bottom]),
+            (Vec2::new(h, h), [mid, right, bottom, c[3]]),
+        ];
+        quads
+            .iter()
+            .map(|(q, cc)| self.refine(view, a, p, o + *q, h, *cc, level + 1, stats))
+            .sum::<Vec3>()
+            * 0.25
+    }
+
+    /// The ray tree of the eye ray through the centre of pixel (`x`, `y`), with the radiance
+    /// it returns.
+    #[must_use]
+    pub fn ray_tree(
+        &self,
+        scene: &Scene,
+        geometry: &dyn Intersect,
+        x: u32,
+        y: u32,
+    ) -> (RayTree, Vec3) {
+        let view = View::new(scene, geometry);
+        let mut tree = RayTree::default();
+        let mut stats = RenderStats::default();
+        let l = self.sample(
+            &view,
+            Vec2::new(x as f32 + 0.5, y as f32 + 0.5),
+            &mut stats,
+            Some(&mut tree),
+        );
+        (tree, l)
+    }
+
+    /// The radiance along one eye ray through film position `film` (pixel units), for tests
+    /// and probes.
+    #[must_use]
+    pub fn radiance(&self, scene: &Scene, geometry: &dyn Intersect, film: Vec2) -> Vec3 {
+        let view = View::new(scene, geometry);
+        self.sample(&view, film, &mut RenderStats::default(), None)
+    }
+}
