@@ -37,6 +37,25 @@ pub use strahl_sampling as sampling;
 pub use strahl_scene as scene;
 pub use strahl_trace as trace;
 
+/// The geometry of `scene` behind the scene-level accelerator (brute force for a handful of
+/// primitives, else a BVH; moving primitives bounded by their swept boxes), in the order of
+/// [`scene::Scene::primitives`], as the renderers expect.
+///
+/// ```
+/// let scene = strahl::scene::presets::cornell_box();
+/// let geometry = strahl::geometry_of(&scene);
+/// let render = strahl::trace::Whitted::default().render(
+///     &scene.clone().with_camera(scene.camera().with_resolution(8, 8)).unwrap(),
+///     &geometry,
+/// );
+/// assert_eq!(render.stats.rays.primary, 64);
+/// ```
+#[must_use]
+pub fn geometry_of(scene: &scene::Scene) -> bvh::Accelerator {
+    let (primitives, _, motion) = scene.primitives();
+    bvh::Accelerator::with_motion(primitives, &motion)
+}
+
 /// The README's Rust examples, run as doctests so that they cannot rot.
 #[cfg(doctest)]
 #[doc = include_str!("../README.md")]
