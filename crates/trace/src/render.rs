@@ -160,7 +160,9 @@ impl Whitted {
         if complete {
             Ok(render)
         } else {
-            Err(Cancelled { partial: Box::new(render) })
+            Err(Cancelled {
+                partial: Box::new(render),
+            })
         }
     }
 

@@ -1,0 +1,47 @@
+//! Shared helpers of the Whitted tests: meshes, scenes, and an f64 model of the camera.
+#![allow(dead_code)]
+
+use glam::{DVec3, Vec2, Vec3};
+use strahl_geometry::PrimitiveList;
+use strahl_scene::{Camera, Mesh, Scene};
+
+/// The parallelogram `p0, p0 + e0, p0 + e0 + e1, p0 + e1` as two triangles whose geometric
+/// normal is `e0 × e1`.
+pub(crate) fn quad(p0: Vec3, e0: Vec3, e1: Vec3) -> Mesh {
+    Mesh::new(
+        vec![p0, p0 + e0, p0 + e0 + e1, p0 + e1],
+        vec![[0, 1, 2], [0, 2, 3]],
+    )
+}
+
+/// The brute-force geometry of `scene`, in the order the tracer expects.
+pub(crate) fn geometry(scene: &Scene) -> PrimitiveList {
+    PrimitiveList::new(scene.primitives().0)
+}
+
+/// The camera ray through film position `film`, cast by the camera itself (f32), as f64.
+pub(crate) fn camera_ray(camera: &Camera, film: Vec2) -> (DVec3, DVec3) {
+    let r = camera.ray(film, Vec2::ZERO, 0.0);
+    (r.origin.as_dvec3(), r.direction.as_dvec3())
+}
+
+/// Where the ray `o + t d` meets the plane `n · x = c` (f64), if in front.
+pub(crate) fn hit_plane(o: DVec3, d: DVec3, n: DVec3, c: f64) -> Option<DVec3> {
+    let t = (c - n.dot(o)) / n.dot(d);
+    (t > 0.0).then(|| o + t * d)
+}
+
+/// The diffuse radiance ρ/π · I cos θ / r² at `p` (normal `n`, facing the light) from a point
+/// light at `light` of intensity `i`, in f64.
+pub(crate) fn lambert(rho: DVec3, i: DVec3, light: DVec3, p: DVec3, n: DVec3) -> DVec3 {
+    let to = light - p;
+    let r2 = to.length_squared();
+    let cos = n.dot(to) / r2.sqrt();
+    rho / std::f64::consts::PI * i * cos.max(0.0) / r2
+}
+
+/// The largest relative difference per channel, |a − b| / |b| (b ≠ 0).
+pub(crate) fn rel_err(a: Vec3, b: DVec3) -> f64 {
+    let a = a.as_dvec3();
+    (a - b).abs().max_element() / b.abs().max_element()
+}
