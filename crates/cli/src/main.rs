@@ -1,15 +1,107 @@
 //! The `strahl` command-line renderer.
 //!
-//! Rendering from the command line arrives with the Whitted tracer; until then this binary only
-//! says so. `cargo run --release --example preview` renders the built-in Cornell box.
+//! ```text
+//! strahl render [SCENE] [--pipeline whitted] [--width W] [--height H] [--spp N]
+//!               [--pattern grid|random|jitter|poisson] [--adaptive] [--max-depth D]
+//!               [--min-weight W] [--fresnel] [--seed S] [--threads T] [--exposure E]
+//!               [--out FILE.png|FILE.exr] [--stats FILE.json] [--ray-tree X,Y]
+//! strahl info [SCENE]
+//! ```
+//!
+//! SCENE is a TOML, OBJ or glTF file; without it, the built-in Cornell box. Every error is one
+//! line on stderr, `strahl: <message>`, and exit status 1; usage errors are clap's (status 2).
 
+mod args;
+mod info;
+mod render;
+
+use std::path::Path;
 use std::process::ExitCode;
 
+use clap::Parser as _;
+use strahl::scene::Scene;
+
+use crate::args::{Cli, Command};
+
+/// An error for the user: one line, printed as `strahl: <message>`.
+#[derive(Debug)]
+struct Failure(String);
+
+impl<E: std::fmt::Display> From<E> for Failure {
+    fn from(e: E) -> Self {
+        Self(e.to_string())
+    }
+}
+
+/// `message` on one line: multi-line messages (a TOML parser's excerpt with its caret) keep
+/// their first line and their last, joined by " — ".
+fn one_line(message: &str) -> String {
+    let lines: Vec<&str> = message
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty())
+        .collect();
+    match lines.as_slice() {
+        [] => "unknown error".into(),
+        [one] => (*one).to_string(),
+        [first, .., last] => format!("{first} — {last}"),
+    }
+}
+
+/// The scene at `path` (by extension), or the built-in Cornell box; with its name for reports.
+fn load_scene(path: Option<&Path>) -> Result<(Scene, String), Failure> {
+    match path {
+        Some(p) => Ok((strahl::io::load_scene(p)?, p.display().to_string())),
+        None => Ok((
+            strahl::scene::presets::cornell_box(),
+            "the built-in Cornell box".into(),
+        )),
+    }
+}
+
+/// Creates the folder `path` is to be written in.
+fn create_parent(path: &Path) -> Result<(), Failure> {
+    match path.parent() {
+        Some(dir) if !dir.as_os_str().is_empty() => std::fs::create_dir_all(dir)
+            .map_err(|e| Failure(format!("{}: cannot create the folder: {e}", dir.display()))),
+        _ => Ok(()),
+    }
+}
+
+/// Writes `text` to `path`, creating its folder.
+fn write_text(path: &Path, text: &str) -> Result<(), Failure> {
+    create_parent(path)?;
+    std::fs::write(path, text).map_err(|e| Failure(format!("{}: {e}", path.display())))
+}
+
 fn main() -> ExitCode {
-    eprintln!(
-        "strahl {}: the command-line renderer is not built yet; \
-         run `cargo run --release --example preview` for a preview of the Cornell box",
-        env!("CARGO_PKG_VERSION")
-    );
-    ExitCode::from(2)
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Render(a) => render::run(&a),
+        Command::Info(a) => info::run(&a),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(Failure(message)) => {
+            eprintln!("strahl: {}", one_line(&message));
+            ExitCode::FAILURE
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::one_line;
+
+    #[test]
+    fn messages_become_one_line() {
+        assert_eq!(one_line("a: b\n"), "a: b");
+        assert_eq!(
+            one_line(
+                "f.toml: TOML parse error at line 1\n  |\n1 | x =\n  |    ^\nexpected a value"
+            ),
+            "f.toml: TOML parse error at line 1 — expected a value"
+        );
+        assert_eq!(one_line(""), "unknown error");
+    }
 }

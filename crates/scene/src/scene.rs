@@ -68,6 +68,45 @@ impl Scene {
         SceneBuilder::default()
     }
 
+    /// A builder holding everything of this scene (objects in world coordinates), to extend
+    /// or change it and build again, e.g. a preset with objects added.
+    ///
+    /// ```
+    /// use strahl_scene::{Material, ObjectDesc, presets};
+    /// use glam::Vec3;
+    ///
+    /// let with_ball = presets::cornell_box()
+    ///     .to_builder()
+    ///     .retain_objects(|o| o.name != "tall_block")
+    ///     .material("mirror", Material::default().with_mirror(Vec3::splat(0.9)))
+    ///     .object(ObjectDesc::sphere("ball", Vec3::new(370.0, 90.0, 350.0), 90.0, "mirror"))
+    ///     .build()?;
+    /// assert_eq!(with_ball.primitive_count(), 38 - 10 + 1);
+    /// # Ok::<(), strahl_scene::SceneError>(())
+    /// ```
+    #[must_use]
+    pub fn to_builder(&self) -> SceneBuilder {
+        let objects = self
+            .objects
+            .iter()
+            .map(|o| ObjectDesc {
+                name: o.name.clone(),
+                shape: o.shape.clone(),
+                material: self.materials[o.material].0.clone(),
+                transform: Affine3A::IDENTITY,
+                motion: o.motion,
+            })
+            .collect();
+        SceneBuilder {
+            camera: Some(self.camera),
+            materials: self.materials.clone(),
+            objects,
+            lights: self.lights.clone(),
+            background: self.background,
+            ambient: self.ambient,
+        }
+    }
+
     /// The camera.
     #[must_use]
     pub fn camera(&self) -> &Camera {
@@ -233,6 +272,13 @@ impl SceneBuilder {
     #[must_use]
     pub fn object(mut self, object: ObjectDesc) -> Self {
         self.objects.push(object);
+        self
+    }
+
+    /// Keeps only the objects for which `keep` is true.
+    #[must_use]
+    pub fn retain_objects(mut self, keep: impl FnMut(&ObjectDesc) -> bool) -> Self {
+        self.objects.retain(keep);
         self
     }
 

@@ -1,0 +1,180 @@
+//! The command line, as clap parses it.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand, ValueEnum};
+use strahl::sampling::Pattern;
+
+/// The largest `--spp` (and the most samples adaptive supersampling may take, 4^8 + …).
+pub(crate) const MAX_SPP: u32 = 1 << 16;
+/// The deepest `--max-depth`: the recursion runs on the stack of the rendering threads.
+pub(crate) const MAX_DEPTH: u32 = 256;
+/// The deepest `--adaptive-depth` (4^8 sub-squares per pixel at most).
+pub(crate) const MAX_ADAPTIVE_DEPTH: u32 = 8;
+
+/// strahl: classic global illumination (Whitted ray tracing for now) from the command line.
+#[derive(Debug, Parser)]
+#[command(name = "strahl", version, about, long_about = None)]
+pub(crate) struct Cli {
+    #[command(subcommand)]
+    pub(crate) command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub(crate) enum Command {
+    /// Render a scene to a PNG or EXR image.
+    Render(RenderArgs),
+    /// Describe a scene: camera, objects, primitives, materials, lights, features.
+    Info(InfoArgs),
+}
+
+/// The rendering pipelines (more arrive with later tracers).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub(crate) enum Pipeline {
+    /// Recursive ray tracing: shadow rays, Phong, ideal reflection and refraction.
+    Whitted,
+}
+
+impl Pipeline {
+    /// The name on the command line.
+    pub(crate) fn name(self) -> &'static str {
+        match self {
+            Self::Whitted => "whitted",
+        }
+    }
+}
+
+/// A pixel given as `X,Y`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) struct Pixel {
+    pub(crate) x: u32,
+    pub(crate) y: u32,
+}
+
+fn pixel(s: &str) -> Result<Pixel, String> {
+    let (x, y) = s
+        .split_once(',')
+        .ok_or_else(|| format!("`{s}` is not a pixel X,Y"))?;
+    let n = |v: &str| {
+        v.trim()
+            .parse::<u32>()
+            .map_err(|e| format!("`{s}` is not a pixel X,Y: {e}"))
+    };
+    Ok(Pixel { x: n(x)?, y: n(y)? })
+}
+
+fn finite(s: &str) -> Result<f32, String> {
+    let v: f32 = s.parse().map_err(|e| format!("`{s}`: {e}"))?;
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(format!("`{s}` is not a finite number"))
+    }
+}
+
+fn non_negative(s: &str) -> Result<f32, String> {
+    let v = finite(s)?;
+    if v >= 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("`{s}` is negative"))
+    }
+}
+
+/// `strahl render`.
+#[derive(Debug, Args)]
+pub(crate) struct RenderArgs {
+    /// The scene: a .toml, .obj, .gltf or .glb file [default: the built-in Cornell box].
+    pub(crate) scene: Option<PathBuf>,
+    /// The renderer.
+    #[arg(long, value_enum, default_value_t = Pipeline::Whitted)]
+    pub(crate) pipeline: Pipeline,
+    /// Image width in pixels [default: the scene camera's].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub(crate) width: Option<u32>,
+    /// Image height in pixels [default: the scene camera's].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
+    pub(crate) height: Option<u32>,
+    /// Samples per pixel (at most 65536).
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_SPP)))]
+    pub(crate) spp: u32,
+    /// Where the samples go in the pixel: grid, random, jitter or poisson [default: grid for
+    /// 1 sample per pixel (the pixel centre), else jitter].
+    #[arg(long)]
+    pub(crate) pattern: Option<Pattern>,
+    /// Adaptive supersampling (corners, subdivided where they differ) instead of --spp.
+    #[arg(long)]
+    pub(crate) adaptive: bool,
+    /// The radiance difference between corners that subdivides [default: 0.3].
+    #[arg(long, requires = "adaptive", value_parser = non_negative)]
+    pub(crate) adaptive_threshold: Option<f32>,
+    /// The deepest subdivision, 0 to 8 [default: 3].
+    #[arg(long, requires = "adaptive", value_parser = clap::value_parser!(u32).range(..=i64::from(MAX_ADAPTIVE_DEPTH)))]
+    pub(crate) adaptive_depth: Option<u32>,
+    /// The deepest reflection or refraction ray, 0 (eye rays only) to 256.
+    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(..=i64::from(MAX_DEPTH)))]
+    pub(crate) max_depth: u32,
+    /// Adaptive depth control: skip reflection/refraction rays of smaller weight [default: 1/255].
+    #[arg(long, value_parser = non_negative)]
+    pub(crate) min_weight: Option<f32>,
+    /// Split transmission by the Fresnel reflectance.
+    #[arg(long)]
+    pub(crate) fresnel: bool,
+    /// The seed of the sample patterns.
+    #[arg(long, default_value_t = 0)]
+    pub(crate) seed: u64,
+    /// Rendering threads [default: all cores]; the image is the same for any number.
+    #[arg(long, value_parser = clap::value_parser!(u16).range(1..))]
+    pub(crate) threads: Option<u16>,
+    /// PNG exposure in stops (values times 2^E before the sRGB curve).
+    #[arg(long, default_value_t = 0.0, value_parser = finite, allow_negative_numbers = true)]
+    pub(crate) exposure: f32,
+    /// The image: .png (8-bit sRGB) or .exr (linear 32-bit float); the folder is created.
+    #[arg(long, default_value = "out/render.png")]
+    pub(crate) out: PathBuf,
+    /// Write the render statistics as JSON (rays by kind, stop reasons, time).
+    #[arg(long, value_name = "FILE.json")]
+    pub(crate) stats: Option<PathBuf>,
+    /// Record the ray tree of the eye ray through the centre of pixel X,Y.
+    #[arg(long, value_name = "X,Y", value_parser = pixel)]
+    pub(crate) ray_tree: Option<Pixel>,
+    /// Where the ray tree goes as JSON; its OBJ lines go next to it (same name, .obj).
+    #[arg(long, value_name = "FILE.json", default_value = "out/ray-tree.json")]
+    pub(crate) ray_tree_out: PathBuf,
+}
+
+/// `strahl info`.
+#[derive(Debug, Args)]
+pub(crate) struct InfoArgs {
+    /// The scene: a .toml, .obj, .gltf or .glb file [default: the built-in Cornell box].
+    pub(crate) scene: Option<PathBuf>,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::CommandFactory as _;
+
+    #[test]
+    fn the_command_line_is_consistent() {
+        Cli::command().debug_assert();
+    }
+
+    #[test]
+    fn pixels_parse() {
+        assert_eq!(pixel("8,9"), Ok(Pixel { x: 8, y: 9 }));
+        assert_eq!(pixel(" 8 , 9"), Ok(Pixel { x: 8, y: 9 }));
+        assert!(pixel("8").is_err());
+        assert!(pixel("8,-1").is_err());
+        assert!(pixel("a,b").is_err());
+    }
+
+    #[test]
+    fn numbers_must_be_finite() {
+        assert!(finite("nan").is_err());
+        assert!(finite("inf").is_err());
+        assert!(non_negative("-0.1").is_err());
+        assert_eq!(non_negative("0.5"), Ok(0.5));
+    }
+}

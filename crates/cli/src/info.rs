@@ -1,0 +1,115 @@
+//! `strahl info`: what a scene holds and what it needs from a renderer.
+
+use std::fmt::Write as _;
+
+use strahl::scene::{Scene, Shape};
+
+use crate::args::InfoArgs;
+use crate::{Failure, load_scene};
+
+/// The description `strahl info` prints.
+fn describe(scene: &Scene, name: &str) -> String {
+    let mut s = String::new();
+    let c = scene.camera();
+    let _ = writeln!(s, "scene: {name}");
+    let _ = writeln!(
+        s,
+        "camera: {}×{} px, at {} looking at {}, vertical field of view {}°{}",
+        c.width(),
+        c.height(),
+        c.position,
+        c.look_at,
+        c.vertical_fov_degrees,
+        if c.is_thin_lens() {
+            format!(
+                ", thin lens of radius {} focused at {}",
+                c.aperture_radius, c.focus_distance
+            )
+        } else {
+            String::new()
+        }
+    );
+    let b = scene.bounds();
+    let _ = writeln!(s, "bounds: {} to {}", b.min, b.max);
+    let _ = writeln!(
+        s,
+        "objects: {}, primitives: {}{}",
+        scene.objects().len(),
+        scene.primitive_count(),
+        match scene.dropped_triangles() {
+            0 => String::new(),
+            n => format!(" ({n} zero-area triangles dropped)"),
+        }
+    );
+    for o in scene.objects() {
+        let shape = match &o.shape {
+            Shape::Mesh(m) => format!("mesh of {} triangles", m.len()),
+            Shape::Sphere(sp) => format!("sphere of radius {}", sp.radius),
+        };
+        let _ = writeln!(
+            s,
+            "  {}: {shape}, material {}{}",
+            o.name,
+            scene.materials()[o.material].0,
+            if o.motion == strahl::glam::Vec3::ZERO {
+                String::new()
+            } else {
+                format!(", moving by {}", o.motion)
+            }
+        );
+    }
+    let _ = writeln!(s, "materials: {}", scene.materials().len());
+    let area = scene.area_lights();
+    let _ = writeln!(
+        s,
+        "lights: {} point, {} area ({})",
+        scene.lights().len(),
+        area.len(),
+        area.iter()
+            .map(|&i| scene.objects()[i].name.as_str())
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    let f = scene.features();
+    let on: Vec<&str> = [
+        ("transparency", f.transparency),
+        ("gloss", f.gloss),
+        ("area lights", f.area_lights),
+        ("aperture", f.aperture),
+        ("motion", f.motion),
+    ]
+    .into_iter()
+    .filter_map(|(n, v)| v.then_some(n))
+    .collect();
+    let _ = writeln!(
+        s,
+        "features: {}",
+        if on.is_empty() {
+            "none".into()
+        } else {
+            on.join(", ")
+        }
+    );
+    s
+}
+
+/// `strahl info`.
+pub(crate) fn run(a: &InfoArgs) -> Result<(), Failure> {
+    let (scene, name) = load_scene(a.scene.as_deref())?;
+    print!("{}", describe(&scene, &name));
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::describe;
+
+    #[test]
+    fn the_cornell_box_is_described() {
+        let s = describe(&strahl::scene::presets::cornell_box(), "box");
+        assert!(s.contains("camera: 256×256 px"));
+        assert!(s.contains("primitives: 38"));
+        assert!(s.contains("lights: 0 point, 1 area"));
+        assert!(s.contains("features: area lights"));
+    }
+}

@@ -1,0 +1,293 @@
+//! `strahl render`: load, render, write the image, the statistics and the ray tree.
+
+use std::io::IsTerminal as _;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Instant;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use strahl::io::image::{PngOptions, write_exr, write_png};
+use strahl::sampling::Pattern;
+use strahl::scene::Scene;
+use strahl::trace::{Adaptive, Control, Progress, RayTree, Render, Whitted};
+
+use crate::args::{Pipeline, RenderArgs};
+use crate::{Failure, create_parent, load_scene, write_text};
+
+/// The image formats `--out` may name.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+enum Format {
+    Png,
+    Exr,
+}
+
+impl Format {
+    fn of(path: &Path) -> Result<Self, Failure> {
+        let ext = path
+            .extension()
+            .and_then(|e| e.to_str())
+            .map(str::to_ascii_lowercase);
+        match ext.as_deref() {
+            Some("png") => Ok(Self::Png),
+            Some("exr") => Ok(Self::Exr),
+            _ => Err(Failure(format!(
+                "{}: unsupported image format (expected .png or .exr)",
+                path.display()
+            ))),
+        }
+    }
+}
+
+/// The pattern of `--pattern`, or its default: the pixel centre for one sample, else jittered.
+fn pattern(a: &RenderArgs) -> Pattern {
+    a.pattern.unwrap_or(if a.spp == 1 {
+        Pattern::Grid
+    } else {
+        Pattern::Jittered
+    })
+}
+
+/// The tracer the arguments describe.
+fn whitted(a: &RenderArgs) -> Whitted {
+    let d = Whitted::default();
+    let adaptive = a.adaptive.then(|| {
+        let da = Adaptive::default();
+        Adaptive {
+            threshold: a.adaptive_threshold.unwrap_or(da.threshold),
+            max_level: a.adaptive_depth.unwrap_or(da.max_level),
+        }
+    });
+    Whitted {
+        max_depth: a.max_depth,
+        min_weight: a.min_weight.unwrap_or(d.min_weight),
+        samples_per_pixel: a.spp,
+        pattern: pattern(a),
+        adaptive,
+        fresnel: a.fresnel,
+        seed: a.seed,
+        ..d
+    }
+}
+
+/// The scene with `--width` and `--height` applied.
+fn resized(scene: Scene, a: &RenderArgs) -> Result<Scene, Failure> {
+    let cam = *scene.camera();
+    if a.width.is_none() && a.height.is_none() {
+        return Ok(scene);
+    }
+    let (w, h) = (
+        a.width.unwrap_or(cam.width()),
+        a.height.unwrap_or(cam.height()),
+    );
+    scene
+        .with_camera(cam.with_resolution(w, h))
+        .map_err(|e| Failure(format!("--width {w} --height {h}: {e}")))
+}
+
+/// The OBJ file next to the ray tree's JSON file.
+fn obj_path(json: &Path) -> Result<PathBuf, Failure> {
+    let obj = json.with_extension("obj");
+    if obj == json {
+        return Err(Failure(format!(
+            "--ray-tree-out {}: the JSON file must not end in .obj (its OBJ lines go there)",
+            json.display()
+        )));
+    }
+    Ok(obj)
+}
+
+/// A progress bar over the tiles, drawn only when stderr is a terminal.
+fn progress_bar() -> Option<ProgressBar> {
+    if !std::io::stderr().is_terminal() {
+        return None;
+    }
+    let style = ProgressStyle::with_template(
+        "{spinner} [{elapsed_precise}] {wide_bar} {pos}/{len} tiles, {eta} left",
+    )
+    .unwrap_or_else(|_| ProgressStyle::default_bar());
+    Some(ProgressBar::new(0).with_style(style))
+}
+
+/// What the render produced.
+struct Output {
+    render: Render,
+    tree: Option<RayTree>,
+    threads: usize,
+}
+
+/// Builds the geometry and renders (and records the ray tree), on the current thread pool.
+fn trace(scene: &Scene, tracer: &Whitted, a: &RenderArgs) -> Result<Output, Failure> {
+    let bar = progress_bar();
+    let furthest = AtomicUsize::new(0);
+    let report = |p: Progress| {
+        if let Some(bar) = &bar {
+            // Tiles finish out of order: show the furthest count reported.
+            let done = furthest
+                .fetch_max(p.tiles_done, Ordering::Relaxed)
+                .max(p.tiles_done);
+            bar.set_length(p.tiles_total as u64);
+            bar.set_position(done as u64);
+        }
+    };
+    let geometry = strahl::geometry_of(scene);
+    let control = Control {
+        progress: Some(&report),
+        cancel: None,
+    };
+    let render = tracer
+        .render_with(scene, &geometry, &control)
+        .map_err(|_| Failure("the render was cancelled".into()))?;
+    if let Some(bar) = &bar {
+        bar.finish_and_clear();
+    }
+    let tree = a
+        .ray_tree
+        .map(|p| tracer.ray_tree(scene, &geometry, p.x, p.y).0);
+    Ok(Output {
+        render,
+        tree,
+        threads: rayon::current_num_threads(),
+    })
+}
+
+/// A JSON string.
+fn json_str(s: &str) -> String {
+    let mut o = String::from("\"");
+    for c in s.chars() {
+        match c {
+            '"' => o.push_str("\\\""),
+            '\\' => o.push_str("\\\\"),
+            c if u32::from(c) < 0x20 => o.push_str(&format!("\\u{:04x}", u32::from(c))),
+            c => o.push(c),
+        }
+    }
+    o.push('"');
+    o
+}
+
+/// `RenderStats::to_json` with the settings in front, all at the top level.
+fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Whitted, a: &RenderArgs) -> String {
+    let adaptive = tracer.adaptive.map_or("null".into(), |ad| {
+        format!(
+            "{{\"threshold\": {}, \"max_level\": {}}}",
+            ad.threshold, ad.max_level
+        )
+    });
+    let head = format!(
+        "{{\"pipeline\": \"{}\", \"scene\": {}, \"width\": {}, \"height\": {}, \"spp\": {}, \
+         \"pattern\": \"{}\", \"adaptive\": {adaptive}, \"max_depth\": {}, \"min_weight\": {}, \
+         \"fresnel\": {}, \"seed\": {}, \"threads\": {}, ",
+        a.pipeline.name(),
+        json_str(name),
+        scene.camera().width(),
+        scene.camera().height(),
+        tracer.samples_per_pixel,
+        tracer.pattern.name(),
+        tracer.max_depth,
+        tracer.min_weight,
+        tracer.fresnel,
+        tracer.seed,
+        out.threads,
+    );
+    let body = out.render.stats.to_json();
+    match body.trim().strip_prefix('{') {
+        Some(rest) => format!("{head}{rest}\n"),
+        // Not an object: keep it whole under a key of its own.
+        None => format!("{head}\"render\": {body}}}\n"),
+    }
+}
+
+/// `strahl render`.
+pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
+    let start = Instant::now();
+    let format = Format::of(&a.out)?;
+    let obj = a.ray_tree.map(|_| obj_path(&a.ray_tree_out)).transpose()?;
+    let (scene, name) = load_scene(a.scene.as_deref())?;
+    let scene = resized(scene, a)?;
+    let (width, height) = (scene.camera().width(), scene.camera().height());
+    if let Some(p) = a.ray_tree {
+        if p.x >= width || p.y >= height {
+            return Err(Failure(format!(
+                "--ray-tree {},{}: outside the {width}×{height} image",
+                p.x, p.y
+            )));
+        }
+    }
+    let f = scene.features();
+    let ignored: Vec<&str> = [
+        ("the lens aperture", f.aperture),
+        ("motion", f.motion),
+        ("gloss", f.gloss),
+    ]
+    .into_iter()
+    .filter_map(|(n, on)| on.then_some(n))
+    .collect();
+    if !ignored.is_empty() {
+        eprintln!(
+            "note: the {} pipeline ignores {} (a pinhole camera, ideal mirrors and glass)",
+            a.pipeline.name(),
+            ignored.join(", ")
+        );
+    }
+    let tracer = match a.pipeline {
+        Pipeline::Whitted => whitted(a),
+    };
+    let out = match a.threads {
+        None => trace(&scene, &tracer, a)?,
+        Some(t) => rayon::ThreadPoolBuilder::new()
+            .num_threads(usize::from(t))
+            .build()
+            .map_err(|e| Failure(format!("--threads {t}: {e}")))?
+            .install(|| trace(&scene, &tracer, a))?,
+    };
+
+    let image = out.render.film.to_image();
+    create_parent(&a.out)?;
+    match format {
+        Format::Png => write_png(
+            &a.out,
+            &image,
+            &PngOptions {
+                exposure: a.exposure,
+                ..PngOptions::default()
+            },
+        )?,
+        Format::Exr => write_exr(&a.out, &image)?,
+    }
+    if let Some(path) = &a.stats {
+        write_text(path, &stats_json(&out, &scene, &name, &tracer, a))?;
+    }
+    if let (Some(tree), Some(obj)) = (&out.tree, &obj) {
+        write_text(&a.ray_tree_out, &tree.to_json())?;
+        let far = scene.bounds().extent().length();
+        write_text(obj, &tree.to_obj(far))?;
+    }
+
+    let s = &out.render.stats;
+    let sampling = match tracer.adaptive {
+        Some(ad) => format!("adaptive to depth {}", ad.max_level),
+        None => format!("{} spp {}", tracer.samples_per_pixel, tracer.pattern),
+    };
+    eprintln!(
+        "wrote {} ({width}×{height}, {}, {sampling}, {} thread{}): render {:.2} s, {} rays \
+         ({:.2} M/s), total {:.2} s",
+        a.out.display(),
+        a.pipeline.name(),
+        out.threads,
+        if out.threads == 1 { "" } else { "s" },
+        s.wall_seconds,
+        s.total_rays(),
+        s.total_rays() as f64 / s.wall_seconds.max(1e-9) / 1e6,
+        start.elapsed().as_secs_f64(),
+    );
+    if let (Some(obj), Some(p)) = (&obj, a.ray_tree) {
+        eprintln!(
+            "wrote the ray tree of pixel {},{} to {} and {}",
+            p.x,
+            p.y,
+            a.ray_tree_out.display(),
+            obj.display()
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,235 @@
+//! The `strahl` binary end to end: images, statistics, ray trees, errors and determinism.
+
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+
+use serde_json::Value;
+use strahl::sampling::Pattern;
+use strahl::trace::Whitted;
+
+/// A fresh folder for one test.
+fn dir(name: &str) -> PathBuf {
+    let d = Path::new(env!("CARGO_TARGET_TMPDIR"))
+        .join("cli")
+        .join(name);
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    d
+}
+
+/// Runs `strahl` with `args` in folder `cwd`.
+fn strahl(cwd: &Path, args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_strahl"))
+        .current_dir(cwd)
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Runs `strahl` and expects success.
+fn ok(cwd: &Path, args: &[&str]) -> Output {
+    let o = strahl(cwd, args);
+    assert!(o.status.success(), "{args:?}: {}", stderr(&o));
+    o
+}
+
+fn json(path: &Path) -> Value {
+    serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap()
+}
+
+#[test]
+fn renders_the_default_scene_to_a_png() {
+    let d = dir("png");
+    let o = ok(&d, &["render", "--width", "16", "--height", "16"]);
+    let png = std::fs::read(d.join("out/render.png")).unwrap();
+    assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+    // The IHDR chunk comes first: width and height, big-endian.
+    assert_eq!(&png[12..16], b"IHDR");
+    assert_eq!(u32::from_be_bytes(png[16..20].try_into().unwrap()), 16);
+    assert_eq!(u32::from_be_bytes(png[20..24].try_into().unwrap()), 16);
+    let err = stderr(&o);
+    assert!(err.starts_with("wrote out/render.png (16×16"), "{err}");
+}
+
+#[test]
+fn stats_count_one_primary_ray_per_sample() {
+    let d = dir("stats");
+    for spp in [1u64, 4] {
+        let s = spp.to_string();
+        let args = ["render", "--width", "16", "--height", "16", "--spp", &s];
+        ok(&d, &[&args[..], &["--stats", "s.json"]].concat());
+        let j = json(&d.join("s.json"));
+        assert!(j["wall_seconds"].as_f64().unwrap() >= 0.0);
+        let rays = &j["rays"];
+        assert_eq!(rays["primary"].as_u64(), Some(256 * spp));
+        assert_eq!(j["samples"].as_u64(), Some(256 * spp));
+        // The box has one light and neither mirrors nor glass: at most one shadow ray per
+        // eye ray, no secondary rays, so no depth or weight stops.
+        let shadow = rays["shadow"].as_u64().unwrap();
+        assert!(shadow > 0 && shadow <= 256 * spp);
+        assert_eq!(rays["reflection"].as_u64(), Some(0));
+        assert_eq!(rays["refraction"].as_u64(), Some(0));
+        let stops = &j["stops"];
+        assert!(stops["no_hit"].as_u64().is_some());
+        assert_eq!(stops["max_depth"].as_u64(), Some(0));
+        assert_eq!(stops["min_weight"].as_u64(), Some(0));
+        assert_eq!(j["pipeline"], "whitted");
+        assert_eq!(
+            (j["width"].as_u64(), j["height"].as_u64()),
+            (Some(16), Some(16))
+        );
+        assert_eq!(j["spp"].as_u64(), Some(spp));
+        assert_eq!(j["pattern"], if spp == 1 { "grid" } else { "jitter" });
+    }
+}
+
+#[test]
+fn writes_the_ray_tree_as_json_and_obj() {
+    let d = dir("tree");
+    ok(
+        &d,
+        &[
+            "render",
+            "--width",
+            "16",
+            "--height",
+            "16",
+            "--ray-tree",
+            "8,8",
+        ],
+    );
+    let j = json(&d.join("out/ray-tree.json"));
+    let nodes = j["nodes"].as_array().unwrap();
+    assert!(!nodes.is_empty());
+    assert_eq!(nodes[0]["kind"], "primary");
+    assert!(nodes[0]["parent"].is_null());
+    // The centre of the box's image sees a surface, lit by the one light.
+    assert_eq!(nodes[0]["stop"], "hit");
+    assert!(nodes.iter().any(|n| n["kind"] == "shadow"));
+    let obj = std::fs::read_to_string(d.join("out/ray-tree.obj")).unwrap();
+    assert!(obj.contains("o primary\n"));
+    assert_eq!(obj.matches("\nl ").count(), nodes.len());
+}
+
+/// One line on stderr, `strahl: …`, exit status 1.
+fn one_line_error(o: &Output) -> String {
+    let err = stderr(o);
+    assert_eq!(o.status.code(), Some(1), "{err}");
+    assert!(err.starts_with("strahl: "), "{err}");
+    assert_eq!(err.lines().count(), 1, "{err}");
+    assert!(!err.contains("panicked"), "{err}");
+    err
+}
+
+#[test]
+fn bad_scenes_are_one_line_errors_naming_the_file() {
+    let d = dir("bad-scene");
+    let err = one_line_error(&strahl(&d, &["render", "missing.toml"]));
+    assert!(err.contains("missing.toml"), "{err}");
+    std::fs::write(d.join("broken.toml"), "[camera\nposition = [0, 0").unwrap();
+    let err = one_line_error(&strahl(&d, &["render", "broken.toml"]));
+    assert!(err.contains("broken.toml"), "{err}");
+    std::fs::write(d.join("scene.ply"), "ply\n").unwrap();
+    let err = one_line_error(&strahl(&d, &["info", "scene.ply"]));
+    assert!(err.contains("scene.ply"), "{err}");
+    assert!(
+        !d.join("out").exists(),
+        "nothing is written for a bad scene"
+    );
+}
+
+#[test]
+fn bad_arguments_fail_without_a_panic() {
+    let d = dir("bad-args");
+    for args in [
+        &["render", "--pattern", "zigzag"][..],
+        &["render", "--spp", "0"],
+        &["render", "--width", "0"],
+        &["render", "--height", "-3"],
+        &["render", "--min-weight", "nan"],
+        &["render", "--max-depth", "100000"],
+        &["render", "--threads", "0"],
+        &["render", "--ray-tree", "8"],
+        &["render", "--adaptive-depth", "2"],
+        &["render", "--pipeline", "radiosity"],
+        &["render", "--frobnicate"],
+    ] {
+        let o = strahl(&d, args);
+        assert!(!o.status.success(), "{args:?} succeeded");
+        assert!(!stderr(&o).contains("panicked"), "{args:?}: {}", stderr(&o));
+    }
+    // Errors found after parsing: exit status 1 and one line.
+    let small = ["render", "--width", "4", "--height", "4"];
+    for (extra, needle) in [
+        (&["--out", "image.bmp"][..], "image.bmp"),
+        (&["--ray-tree", "4,0"], "--ray-tree 4,0"),
+        (&["--ray-tree", "0,0", "--ray-tree-out", "t.obj"], "t.obj"),
+    ] {
+        let err = one_line_error(&strahl(&d, &[&small[..], extra].concat()));
+        assert!(err.contains(needle), "{err}");
+    }
+    let err = one_line_error(&strahl(&d, &["render", "--width", "100000"]));
+    assert!(err.contains("--width 100000"), "{err}");
+}
+
+/// The CLI's EXR of the box at 16 × 16 with `extra` arguments, read back.
+fn exr_bytes(d: &Path, name: &str, extra: &[&str]) -> Vec<u8> {
+    let args = ["render", "--width", "16", "--height", "16", "--out", name];
+    ok(d, &[&args[..], extra].concat());
+    std::fs::read(d.join(name)).unwrap()
+}
+
+#[test]
+fn exr_output_is_the_library_render() {
+    let d = dir("exr");
+    let args = ["--spp", "4", "--seed", "7", "--max-depth", "2", "--fresnel"];
+    let bytes = exr_bytes(&d, "a.exr", &args);
+    assert_eq!(
+        &bytes[..4],
+        &[0x76, 0x2f, 0x31, 0x01],
+        "the OpenEXR magic number"
+    );
+    let image = strahl::io::image::read_exr(d.join("a.exr")).unwrap();
+    // The same render in process: EXR holds f32 exactly.
+    let scene = strahl::scene::presets::cornell_box();
+    let scene = scene
+        .clone()
+        .with_camera(scene.camera().with_resolution(16, 16))
+        .unwrap();
+    let tracer = Whitted {
+        samples_per_pixel: 4,
+        pattern: Pattern::Jittered,
+        seed: 7,
+        max_depth: 2,
+        fresnel: true,
+        ..Whitted::default()
+    };
+    let expected = tracer
+        .render(&scene, &strahl::geometry_of(&scene))
+        .film
+        .to_image();
+    assert_eq!(image, expected);
+}
+
+#[test]
+fn images_do_not_depend_on_the_thread_count() {
+    let d = dir("threads");
+    for extra in [&["--spp", "2", "--pattern", "random"][..], &["--adaptive"]] {
+        let one = exr_bytes(&d, "one.exr", &[extra, &["--threads", "1"]].concat());
+        let two = exr_bytes(&d, "two.exr", &[extra, &["--threads", "2"]].concat());
+        assert_eq!(one, two, "{extra:?}");
+    }
+}
+
+#[test]
+fn info_describes_the_default_scene() {
+    let d = dir("info");
+    let o = ok(&d, &["info"]);
+    let out = String::from_utf8(o.stdout).unwrap();
+    assert!(out.contains("objects: 8, primitives: 38"), "{out}");
+    assert!(out.contains("lights: 0 point, 1 area (light)"), "{out}");
+}
