@@ -66,7 +66,7 @@ fn stats_count_one_primary_ray_per_sample() {
         assert!(j["wall_seconds"].as_f64().unwrap() >= 0.0);
         let rays = &j["rays"];
         assert_eq!(rays["primary"].as_u64(), Some(256 * spp));
-        assert_eq!(j["samples"].as_u64(), Some(256 * spp));
+        assert_eq!(j["pixel_samples"].as_u64(), Some(256 * spp));
         // The box has one light and neither mirrors nor glass: at most one shadow ray per
         // eye ray, no secondary rays, so no depth or weight stops.
         let shadow = rays["shadow"].as_u64().unwrap();

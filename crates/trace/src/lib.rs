@@ -5,6 +5,8 @@
 //!   weighting), the ray tree with maximum depth and adaptive depth control (Hall and Greenberg
 //!   1983), supersampling with grid, random, jittered and Poisson-disk patterns, and adaptive
 //!   supersampling;
+//! - [`Distributed`]: distributed ray tracing (Cook, Porter and Carpenter 1984): glossy
+//!   reflection and refraction, soft shadows from area lights, depth of field, motion blur;
 //! - [`Render`], [`RenderStats`]: the film and what it took (rays by kind, stop reasons, time);
 //! - [`RayTree`]: every ray of one pixel sample, as JSON or OBJ lines;
 //! - [`Control`]: progress callback and cancellation; the library never prints;
@@ -15,6 +17,7 @@
 //! [`strahl_scene::Scene::primitives`] in order (the facade and the CLI use
 //! `strahl_bvh::Accelerator`).
 
+mod distributed;
 pub mod optics;
 mod render;
 mod stats;
@@ -22,7 +25,8 @@ mod tree;
 mod view;
 mod whitted;
 
+pub use distributed::Distributed;
 pub use render::{Cancelled, Control, Progress, Render};
-pub use stats::{RayCounts, RenderStats, StopCounts};
+pub use stats::{RayCounts, RenderStats, SampleCounts, StopCounts};
 pub use tree::{RayKind, RayNode, RayTree, Stop};
 pub use whitted::{Adaptive, Whitted};

@@ -10,6 +10,7 @@ use strahl_geometry::{Intersect, Ray};
 use strahl_sampling::PixelPattern;
 use strahl_scene::{Film, FilmTile, Scene, TileRect};
 
+use crate::distributed::Dist;
 use crate::stats::RenderStats;
 use crate::tree::{RayKind, RayTree};
 use crate::view::View;
@@ -85,8 +86,19 @@ impl Whitted {
         geometry: &dyn Intersect,
         control: &Control<'_>,
     ) -> Result<Render, Cancelled> {
+        self.render_frame(scene, geometry, control, None)
+    }
+
+    /// The image loop of both tracers: `light_samples` is `Some` for the distributed one.
+    pub(crate) fn render_frame(
+        &self,
+        scene: &Scene,
+        geometry: &dyn Intersect,
+        control: &Control<'_>,
+        light_samples: Option<u32>,
+    ) -> Result<Render, Cancelled> {
         let start = Instant::now();
-        let view = View::new(scene, geometry);
+        let view = View::new(scene, geometry, light_samples);
         let cam = scene.camera();
         let mut film = Film::new(cam.width(), cam.height());
         let pattern = PixelPattern::new(self.pattern, self.samples_per_pixel, self.seed);
@@ -106,13 +118,10 @@ impl Whitted {
                     match self.adaptive {
                         None => {
                             pattern.fill(UVec2::new(x, y), &mut offsets);
-                            for o in &offsets {
-                                let l = self.sample(
-                                    &view,
-                                    Vec2::new(x as f32, y as f32) + *o,
-                                    &mut stats,
-                                    None,
-                                );
+                            for (k, o) in offsets.iter().enumerate() {
+                                let px = UVec2::new(x, y);
+                                let film = Vec2::new(x as f32, y as f32) + *o;
+                                let l = self.sample(&view, film, px, k as u32, &mut stats, None);
                                 out.add_sample(x, y, l);
                             }
                         }
@@ -166,18 +175,40 @@ impl Whitted {
         }
     }
 
-    /// The radiance of one eye ray through film position `film` (pixel units).
+    /// The radiance of one eye ray through film position `film` (pixel units), sample
+    /// `index` of pixel `pixel` (which selects the distributed tracer's random numbers).
     fn sample(
         &self,
         view: &View<'_>,
         film: Vec2,
+        pixel: UVec2,
+        index: u32,
         stats: &mut RenderStats,
         tree: Option<&mut RayTree>,
     ) -> Vec3 {
-        let ray: Ray = view.scene.camera().ray(film, Vec2::ZERO, 0.0);
+        let camera = view.scene.camera();
+        let mut dist = view
+            .light_samples
+            .map(|k| Dist::new(pixel, index, self.seed, k));
+        let (mut lens, mut time) = (Vec2::ZERO, 0.0);
+        if let Some(d) = dist.as_mut() {
+            if camera.is_thin_lens() {
+                lens = d.lens();
+                stats.drawn.lens += 1;
+            }
+            if view.blur {
+                time = d.time();
+                stats.drawn.time += 1;
+            }
+        }
+        let ray: Ray = camera.ray(film, lens, time);
         stats.rays.primary += 1;
         stats.samples += 1;
-        let mut cx = Trace { stats, tree };
+        let mut cx = Trace {
+            stats,
+            tree,
+            dist: dist.as_mut(),
+        };
         self.trace(view, &ray, 0, Vec3::ONE, RayKind::Primary, None, &mut cx)
     }
 
@@ -189,7 +220,9 @@ impl Whitted {
         p: Vec2,
         stats: &mut RenderStats,
     ) -> Vec3 {
-        let at = |o: Vec2, stats: &mut RenderStats| self.sample(view, p + o, stats, None);
+        let at = |o: Vec2, stats: &mut RenderStats| {
+            self.sample(view, p + o, p.as_uvec2(), dyadic_index(o), stats, None)
+        };
         let c = [
             at(Vec2::ZERO, stats),
             at(Vec2::X, stats),
@@ -222,7 +255,16 @@ impl Whitted {
             return mean;
         }
         let h = s * 0.5;
-        let at = |q: Vec2, stats: &mut RenderStats| self.sample(view, p + o + q, stats, None);
+        let at = |q: Vec2, stats: &mut RenderStats| {
+            self.sample(
+                view,
+                p + o + q,
+                p.as_uvec2(),
+                dyadic_index(o + q),
+                stats,
+                None,
+            )
+        };
         let top = at(Vec2::new(h, 0.0), stats);
         let left = at(Vec2::new(0.0, h), stats);
         let mid = at(Vec2::new(h, h), stats);
@@ -251,12 +293,15 @@ impl Whitted {
         x: u32,
         y: u32,
     ) -> (RayTree, Vec3) {
-        let view = View::new(scene, geometry);
+        let view = View::new(scene, geometry, None);
         let mut tree = RayTree::default();
         let mut stats = RenderStats::default();
+        let film = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
         let l = self.sample(
             &view,
-            Vec2::new(x as f32 + 0.5, y as f32 + 0.5),
+            film,
+            UVec2::new(x, y),
+            0,
             &mut stats,
             Some(&mut tree),
         );
@@ -267,7 +312,15 @@ impl Whitted {
     /// and probes.
     #[must_use]
     pub fn radiance(&self, scene: &Scene, geometry: &dyn Intersect, film: Vec2) -> Vec3 {
-        let view = View::new(scene, geometry);
-        self.sample(&view, film, &mut RenderStats::default(), None)
+        let view = View::new(scene, geometry, None);
+        let pixel = film.floor().max(Vec2::ZERO).as_uvec2();
+        self.sample(&view, film, pixel, 0, &mut RenderStats::default(), None)
     }
+}
+
+/// A sample index for a point of the adaptive grid inside a pixel (offsets are multiples of
+/// 2⁻⁸ for up to 8 levels), so that each gets its own random numbers.
+fn dyadic_index(o: Vec2) -> u32 {
+    let q = (o * 256.0).round().as_uvec2();
+    q.x * 257 + q.y
 }

@@ -27,6 +27,19 @@ pub struct StopCounts {
     pub min_weight: u64,
 }
 
+/// Random samples drawn by the distributed tracer, by dimension kind.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SampleCounts {
+    /// Points on the lens (only with an aperture).
+    pub lens: u64,
+    /// Instants in the shutter interval (only with motion and an open shutter).
+    pub time: u64,
+    /// Points on area lights (one per shadow ray to an area light).
+    pub light: u64,
+    /// Directions in glossy lobes.
+    pub gloss: u64,
+}
+
 /// Statistics of one render; per-thread counters merged with `+=`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct RenderStats {
@@ -36,6 +49,8 @@ pub struct RenderStats {
     pub stops: StopCounts,
     /// Pixel samples (camera rays, whatever the anti-aliasing).
     pub samples: u64,
+    /// Random samples of the distributed dimensions.
+    pub drawn: SampleCounts,
     /// Wall-clock seconds of the render.
     pub wall_seconds: f64,
 }
@@ -50,6 +65,10 @@ impl AddAssign for RenderStats {
         self.stops.max_depth += o.stops.max_depth;
         self.stops.min_weight += o.stops.min_weight;
         self.samples += o.samples;
+        self.drawn.lens += o.drawn.lens;
+        self.drawn.time += o.drawn.time;
+        self.drawn.light += o.drawn.light;
+        self.drawn.gloss += o.drawn.gloss;
         self.wall_seconds += o.wall_seconds;
     }
 }
@@ -61,13 +80,13 @@ impl RenderStats {
         self.rays.primary + self.rays.shadow + self.rays.reflection + self.rays.refraction
     }
 
-    /// The statistics as a JSON object, with at least `wall_seconds`, `rays` {`primary`,
-    /// `shadow`, `reflection`, `refraction`} and `stops` {`no_hit`, `max_depth`,
-    /// `min_weight`}.
+    /// The statistics as a JSON object: `wall_seconds`, `pixel_samples`, `rays` {`primary`,
+    /// `shadow`, `reflection`, `refraction`, `total`}, `stops` {`no_hit`, `max_depth`,
+    /// `min_weight`} and `samples` {`lens`, `time`, `light`, `gloss`}.
     #[must_use]
     pub fn to_json(&self) -> String {
         format!(
-            "{{\"wall_seconds\": {}, \"samples\": {}, \"rays\": {{\"primary\": {}, \"shadow\": {}, \"reflection\": {}, \"refraction\": {}, \"total\": {}}}, \"stops\": {{\"no_hit\": {}, \"max_depth\": {}, \"min_weight\": {}}}}}",
+            "{{\"wall_seconds\": {}, \"pixel_samples\": {}, \"rays\": {{\"primary\": {}, \"shadow\": {}, \"reflection\": {}, \"refraction\": {}, \"total\": {}}}, \"stops\": {{\"no_hit\": {}, \"max_depth\": {}, \"min_weight\": {}}}, \"samples\": {{\"lens\": {}, \"time\": {}, \"light\": {}, \"gloss\": {}}}}}",
             self.wall_seconds,
             self.samples,
             self.rays.primary,
@@ -77,7 +96,11 @@ impl RenderStats {
             self.total_rays(),
             self.stops.no_hit,
             self.stops.max_depth,
-            self.stops.min_weight
+            self.stops.min_weight,
+            self.drawn.lens,
+            self.drawn.time,
+            self.drawn.light,
+            self.drawn.gloss
         )
     }
 }

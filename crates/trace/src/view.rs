@@ -2,7 +2,7 @@
 //! materials, and the lights as points.
 
 use glam::Vec3;
-use strahl_geometry::{Intersect, Primitive, SurfacePoint};
+use strahl_geometry::{Intersect, Primitive, Sphere, SurfacePoint, Triangle};
 use strahl_scene::{Light, Material, Scene, Shape};
 
 /// A light as the Whitted tracer sees it: a point.
@@ -18,7 +18,32 @@ pub(crate) enum PointLight {
         radiance: Vec3,
         facets: Vec<(Vec3, f32)>,
         sphere_area: f32,
+        /// Index into [`View::emitters`].
+        emitter: usize,
     },
+}
+
+/// An emissive object as the distributed tracer samples it.
+#[derive(Clone, Debug)]
+pub(crate) struct Emitter {
+    /// Emitted radiance L_e.
+    pub(crate) radiance: Vec3,
+    /// Its surface.
+    pub(crate) shape: EmitterShape,
+}
+
+/// The surface of an emitter, ready for sampling.
+#[derive(Clone, Debug)]
+pub(crate) enum EmitterShape {
+    /// Triangles with the cumulative distribution of their areas.
+    Mesh {
+        triangles: Vec<Triangle>,
+        cdf: Vec<f32>,
+        area: f32,
+        magnitude: f32,
+    },
+    /// An analytic sphere, sampled by the solid angle it subtends.
+    Sphere(Sphere),
 }
 
 impl PointLight {
@@ -58,11 +83,21 @@ pub(crate) struct View<'a> {
     pub(crate) primitives: Vec<Primitive>,
     pub(crate) owner: Vec<u32>,
     pub(crate) lights: Vec<PointLight>,
+    pub(crate) emitters: Vec<Emitter>,
+    /// `Some(K)` for the distributed tracer: K shadow rays per area light.
+    pub(crate) light_samples: Option<u32>,
+    /// Whether rays sample the shutter: something moves and the shutter is open over an
+    /// interval.
+    pub(crate) blur: bool,
 }
 
 impl<'a> View<'a> {
     /// Gathers `scene`; `geometry` must have been built over `scene.primitives()` in order.
-    pub(crate) fn new(scene: &'a Scene, geometry: &'a dyn Intersect) -> Self {
+    pub(crate) fn new(
+        scene: &'a Scene,
+        geometry: &'a dyn Intersect,
+        light_samples: Option<u32>,
+    ) -> Self {
         let (primitives, owner, _) = scene.primitives();
         let mut lights: Vec<PointLight> = scene
             .lights()
@@ -77,11 +112,18 @@ impl<'a> View<'a> {
                 },
             })
             .collect();
+        let mut emitters = Vec::new();
         for i in scene.area_lights() {
             let object = &scene.objects()[i];
             let radiance = scene.material(object.material).emission;
+            let emitter = emitters.len();
+            emitters.push(Emitter {
+                radiance,
+                shape: emitter_shape(&object.shape),
+            });
             let light = match &object.shape {
                 Shape::Sphere(s) => PointLight::Area {
+                    emitter,
                     at: SurfacePoint {
                         point: s.center,
                         normal: Vec3::ZERO,
@@ -107,6 +149,7 @@ impl<'a> View<'a> {
                     }
                     let point = centroid / area.max(f32::MIN_POSITIVE);
                     PointLight::Area {
+                        emitter,
                         at: SurfacePoint {
                             point,
                             normal: normal.normalize_or_zero(),
@@ -120,12 +163,17 @@ impl<'a> View<'a> {
             };
             lights.push(light);
         }
+        let shutter = scene.camera().shutter;
+        let blur = scene.features().motion && shutter[0] < shutter[1];
         Self {
             scene,
             geometry,
             primitives,
             owner,
             lights,
+            emitters,
+            light_samples,
+            blur,
         }
     }
 
@@ -138,5 +186,39 @@ impl<'a> View<'a> {
     /// The name of the object of primitive `p`.
     pub(crate) fn object_name(&self, p: u32) -> &str {
         &self.scene.objects()[self.owner[p as usize] as usize].name
+    }
+}
+
+/// The sampling form of an emitter's shape.
+fn emitter_shape(shape: &Shape) -> EmitterShape {
+    match shape {
+        Shape::Sphere(s) => EmitterShape::Sphere(*s),
+        Shape::Mesh(m) => {
+            let triangles: Vec<Triangle> = (0..m.len()).map(|f| m.triangle(f)).collect();
+            let mut total = 0.0f64;
+            let mut cdf: Vec<f32> = triangles
+                .iter()
+                .map(|t| {
+                    total += f64::from(t.area());
+                    total as f32
+                })
+                .collect();
+            for c in &mut cdf {
+                *c /= total as f32;
+            }
+            if let Some(last) = cdf.last_mut() {
+                *last = 1.0;
+            }
+            let magnitude = triangles
+                .iter()
+                .map(|t| Primitive::Triangle(*t).magnitude())
+                .fold(0.0f32, f32::max);
+            EmitterShape::Mesh {
+                triangles,
+                cdf,
+                area: total as f32,
+                magnitude,
+            }
+        }
     }
 }

@@ -106,6 +106,8 @@ impl Default for Whitted {
 pub(crate) struct Trace<'r> {
     pub(crate) stats: &'r mut RenderStats,
     pub(crate) tree: Option<&'r mut RayTree>,
+    /// The distributed tracer's sampler; `None` for Whitted's ideal rays.
+    pub(crate) dist: Option<&'r mut crate::distributed::Dist>,
 }
 
 impl Whitted {
@@ -156,6 +158,21 @@ impl Whitted {
         // The local model, at every light that is visible.
         if material.diffuse != Vec3::ZERO || material.specular != Vec3::ZERO {
             for light in &view.lights {
+                if let (crate::view::PointLight::Area { emitter, .. }, Some(dist)) =
+                    (light, cx.dist.as_deref_mut())
+                {
+                    radiance += crate::distributed::sample_emitter(
+                        view.geometry,
+                        &view.emitters[*emitter],
+                        &at,
+                        n,
+                        d,
+                        &material,
+                        dist,
+                        cx.stats,
+                    );
+                    continue;
+                }
                 let to = light.position() - at.point;
                 let r2 = to.length_squared();
                 let l = to / r2.sqrt();
@@ -231,6 +248,18 @@ impl Whitted {
             if k == Vec3::ZERO {
                 continue;
             }
+            let dir = match cx.dist.as_deref_mut() {
+                Some(dist) if material.gloss > 0.0 => {
+                    let g = crate::distributed::glossy(dist, dir, material.gloss, cx.stats);
+                    // Reflection leaves on the normal's side, refraction on the other.
+                    let outside = g.dot(n) > 0.0;
+                    if outside != (kind == RayKind::Reflection) {
+                        continue;
+                    }
+                    g
+                }
+                _ => dir,
+            };
             let w = weight * k;
             let stop = if depth + 1 > self.max_depth {
                 cx.stats.stops.max_depth += 1;
