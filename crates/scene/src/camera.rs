@@ -55,6 +55,9 @@ pub struct Camera {
     pub focus_distance: f32,
     /// The interval `[open, close]` over which a ray's time is spread.
     pub shutter: [f32; 2],
+    /// How far the camera (eye and look-at point together) moves over the shutter interval,
+    /// linearly: a ray at shutter fraction t starts from `position + t · motion`.
+    pub motion: Vec3,
 }
 
 impl Camera {
@@ -76,6 +79,7 @@ impl Camera {
             aperture_radius: 0.0,
             focus_distance: 0.0,
             shutter: [0.0, 0.0],
+            motion: Vec3::ZERO,
         }
     }
 
@@ -122,6 +126,12 @@ impl Camera {
             shutter: [open, close],
             ..self
         }
+    }
+
+    /// The same camera moving by `motion` over the shutter interval.
+    #[must_use]
+    pub fn with_motion(self, motion: Vec3) -> Self {
+        Self { motion, ..self }
     }
 
     /// The same camera at another resolution.
@@ -172,11 +182,12 @@ impl Camera {
         let sy = (1.0 - 2.0 * film.y / height) * tan;
         let d = (w + sx * r + sy * u).normalize();
         if !self.is_thin_lens() {
-            return Ray::new(self.position, d).with_time(time);
+            return Ray::new(self.position + time * self.motion, d).with_time(time);
         }
-        let focus = self.position + d * (self.focus_distance / d.dot(w));
+        let eye = self.position + time * self.motion;
+        let focus = eye + d * (self.focus_distance / d.dot(w));
         let disk = square_to_disk_concentric(lens) * self.aperture_radius;
-        let origin = self.position + disk.x * r + disk.y * u;
+        let origin = eye + disk.x * r + disk.y * u;
         Ray::new(origin, (focus - origin).normalize()).with_time(time)
     }
 
@@ -191,6 +202,7 @@ impl Camera {
         finite3(|| "camera: position".into(), self.position)?;
         finite3(|| "camera: look_at".into(), self.look_at)?;
         finite3(|| "camera: up".into(), self.up)?;
+        finite3(|| "camera: motion".into(), self.motion)?;
         let view = self.look_at - self.position;
         if view.length_squared() == 0.0 {
             return Err(SceneError::Camera("look_at equals position".into()));

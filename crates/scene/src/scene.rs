@@ -24,7 +24,8 @@ pub struct Features {
     pub area_lights: bool,
     /// The camera has a lens aperture.
     pub aperture: bool,
-    /// Some object moves, or the shutter is open over an interval with something moving.
+    /// Some object or the camera moves (rays sample the shutter when it is open over an
+    /// interval).
     pub motion: bool,
 }
 
@@ -208,7 +209,8 @@ impl Scene {
     pub fn features(&self) -> Features {
         let used =
             |f: fn(&Material) -> bool| self.objects.iter().any(|o| f(self.material(o.material)));
-        let moving = self.objects.iter().any(|o| o.motion != Vec3::ZERO);
+        let moving =
+            self.camera.motion != Vec3::ZERO || self.objects.iter().any(|o| o.motion != Vec3::ZERO);
         Features {
             transparency: used(Material::is_transparent),
             gloss: used(Material::is_glossy),
