@@ -12,7 +12,11 @@ pub(crate) const MAX_DEPTH: u32 = 256;
 /// The deepest `--adaptive-depth` (4^8 sub-squares per pixel at most).
 pub(crate) const MAX_ADAPTIVE_DEPTH: u32 = 8;
 
-/// strahl: classic global illumination (Whitted ray tracing for now) from the command line.
+/// The most `--light-samples` (shadow rays per shading point and area light).
+pub(crate) const MAX_LIGHT_SAMPLES: u32 = 1 << 12;
+
+/// strahl: classic global illumination (Whitted and distributed ray tracing) from the command
+/// line.
 #[derive(Debug, Parser)]
 #[command(name = "strahl", version, about, long_about = None)]
 pub(crate) struct Cli {
@@ -34,6 +38,9 @@ pub(crate) enum Command {
 pub(crate) enum Pipeline {
     /// Recursive ray tracing: shadow rays, Phong, ideal reflection and refraction.
     Whitted,
+    /// Distributed ray tracing: Whitted's settings plus soft shadows, glossy reflection and
+    /// refraction, depth of field and motion blur.
+    Distributed,
 }
 
 impl Pipeline {
@@ -41,6 +48,7 @@ impl Pipeline {
     pub(crate) fn name(self) -> &'static str {
         match self {
             Self::Whitted => "whitted",
+            Self::Distributed => "distributed",
         }
     }
 }
@@ -79,6 +87,35 @@ fn non_negative(s: &str) -> Result<f32, String> {
         Ok(v)
     } else {
         Err(format!("`{s}` is negative"))
+    }
+}
+
+fn positive(s: &str) -> Result<f32, String> {
+    let v = finite(s)?;
+    if v > 0.0 {
+        Ok(v)
+    } else {
+        Err(format!("`{s}` is not positive"))
+    }
+}
+
+/// A shutter interval given as `OPEN,CLOSE`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Shutter {
+    pub(crate) open: f32,
+    pub(crate) close: f32,
+}
+
+fn shutter(s: &str) -> Result<Shutter, String> {
+    let (open, close) = s
+        .split_once(',')
+        .ok_or_else(|| format!("`{s}` is not a shutter interval OPEN,CLOSE"))?;
+    let n = |v: &str| finite(v.trim()).map_err(|e| format!("`{s}` is not OPEN,CLOSE: {e}"));
+    let (open, close) = (n(open)?, n(close)?);
+    if open <= close {
+        Ok(Shutter { open, close })
+    } else {
+        Err(format!("`{s}`: the shutter opens after it closes"))
     }
 }
 
@@ -121,6 +158,21 @@ pub(crate) struct RenderArgs {
     /// Split transmission by the Fresnel reflectance.
     #[arg(long)]
     pub(crate) fresnel: bool,
+    /// Distributed: shadow rays per shading point and area light, 1 to 4096 [default: 1].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_LIGHT_SAMPLES)))]
+    pub(crate) light_samples: Option<u32>,
+    /// Distributed: the camera's thin-lens aperture radius in scene units, 0 a pinhole
+    /// [default: the scene camera's].
+    #[arg(long, value_parser = non_negative)]
+    pub(crate) aperture_radius: Option<f32>,
+    /// Distributed: the distance of the plane in focus along the view [default: the scene
+    /// camera's; needed when the aperture is > 0].
+    #[arg(long, value_parser = positive)]
+    pub(crate) focus_distance: Option<f32>,
+    /// Distributed: the shutter interval for motion blur, OPEN ≤ CLOSE (objects move by their
+    /// motion over it) [default: the scene camera's].
+    #[arg(long, value_name = "OPEN,CLOSE", value_parser = shutter, allow_hyphen_values = true)]
+    pub(crate) shutter: Option<Shutter>,
     /// The seed of the sample patterns.
     #[arg(long, default_value_t = 0)]
     pub(crate) seed: u64,
@@ -176,5 +228,19 @@ mod tests {
         assert!(finite("inf").is_err());
         assert!(non_negative("-0.1").is_err());
         assert_eq!(non_negative("0.5"), Ok(0.5));
+        assert!(positive("0").is_err());
+        assert_eq!(positive("2"), Ok(2.0));
+    }
+
+    #[test]
+    fn shutters_parse() {
+        let sh = |open, close| Ok(Shutter { open, close });
+        assert_eq!(shutter("0,1"), sh(0.0, 1.0));
+        assert_eq!(shutter(" -1 , 0.5"), sh(-1.0, 0.5));
+        assert_eq!(shutter("0.5,0.5"), sh(0.5, 0.5));
+        assert!(shutter("1,0").is_err());
+        assert!(shutter("x").is_err());
+        assert!(shutter("0,inf").is_err());
+        assert!(shutter("0,1,2").is_err());
     }
 }

@@ -1,15 +1,19 @@
 //! The `strahl` command-line renderer.
 //!
 //! ```text
-//! strahl render [SCENE] [--pipeline whitted] [--width W] [--height H] [--spp N]
+//! strahl render [SCENE] [--pipeline whitted|distributed] [--width W] [--height H] [--spp N]
 //!               [--pattern grid|random|jitter|poisson] [--adaptive] [--max-depth D]
 //!               [--min-weight W] [--fresnel] [--seed S] [--threads T] [--exposure E]
 //!               [--out FILE.png|FILE.exr] [--stats FILE.json] [--ray-tree X,Y]
+//!               distributed only: [--light-samples K] [--aperture-radius R]
+//!               [--focus-distance D] [--shutter OPEN,CLOSE]
 //! strahl info [SCENE]
 //! ```
 //!
 //! SCENE is a TOML, OBJ or glTF file; without it, the built-in Cornell box. Every error is one
-//! line on stderr, `strahl: <message>`, and exit status 1; usage errors are clap's (status 2).
+//! line on stderr, `strahl: <message>`, and exit status 1; usage errors (clap's message, on
+//! one line) exit with status 2.
+//! The distributed-only flags with `--pipeline whitted` are such an error.
 
 mod args;
 mod info;
@@ -74,8 +78,32 @@ fn write_text(path: &Path, text: &str) -> Result<(), Failure> {
     std::fs::write(path, text).map_err(|e| Failure(format!("{}: {e}", path.display())))
 }
 
+/// A clap usage error on one line: its message and tips, without the usage and the pointer to
+/// `--help` (`error: a\n\n  tip: b\n\nUsage: …` becomes `a; tip: b`).
+fn usage_line(rendered: &str) -> String {
+    let parts: Vec<&str> = rendered
+        .lines()
+        .map(str::trim)
+        .take_while(|l| !l.starts_with("Usage:") && !l.starts_with("For more information"))
+        .filter(|l| !l.is_empty())
+        .collect();
+    let line = parts.join("; ");
+    match line.strip_prefix("error: ") {
+        Some(rest) => rest.to_string(),
+        None => one_line(&line),
+    }
+}
+
 fn main() -> ExitCode {
-    let cli = Cli::parse();
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        // Help and version go to stdout as clap prints them.
+        Err(e) if !e.use_stderr() => e.exit(),
+        Err(e) => {
+            eprintln!("strahl: {}", usage_line(&e.render().to_string()));
+            return ExitCode::from(2);
+        }
+    };
     let result = match cli.command {
         Command::Render(a) => render::run(&a),
         Command::Info(a) => info::run(&a),
@@ -91,7 +119,7 @@ fn main() -> ExitCode {
 
 #[cfg(test)]
 mod tests {
-    use super::one_line;
+    use super::{one_line, usage_line};
 
     #[test]
     fn messages_become_one_line() {
@@ -103,5 +131,12 @@ mod tests {
             "f.toml: TOML parse error at line 1 — expected a value"
         );
         assert_eq!(one_line(""), "unknown error");
+        assert_eq!(
+            usage_line(
+                "error: unexpected argument '--x' found\n\n  tip: use '-- --x'\n\nUsage: strahl \
+                 render [OPTIONS]\n\nFor more information, try '--help'.\n"
+            ),
+            "unexpected argument '--x' found; tip: use '-- --x'"
+        );
     }
 }

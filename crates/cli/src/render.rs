@@ -9,7 +9,9 @@ use indicatif::{ProgressBar, ProgressStyle};
 use strahl::io::image::{PngOptions, write_exr, write_png};
 use strahl::sampling::Pattern;
 use strahl::scene::Scene;
-use strahl::trace::{Adaptive, Control, Progress, RayTree, Render, Whitted};
+use strahl::trace::{
+    Adaptive, Cancelled, Control, Distributed, Progress, RayTree, Render, Whitted,
+};
 
 use crate::args::{Pipeline, RenderArgs};
 use crate::{Failure, create_parent, load_scene, write_text};
@@ -69,6 +71,102 @@ fn whitted(a: &RenderArgs) -> Whitted {
     }
 }
 
+/// The renderer `--pipeline` names, configured by the other flags.
+#[derive(Clone, Copy, Debug)]
+enum Tracer {
+    Whitted(Whitted),
+    Distributed(Distributed),
+}
+
+impl Tracer {
+    /// The tracer the arguments describe.
+    fn of(a: &RenderArgs) -> Self {
+        match a.pipeline {
+            Pipeline::Whitted => Self::Whitted(whitted(a)),
+            Pipeline::Distributed => Self::Distributed(Distributed {
+                base: whitted(a),
+                light_samples: a.light_samples.unwrap_or(1),
+            }),
+        }
+    }
+
+    /// The Whitted settings (all of them, for Whitted; the base, for distributed).
+    fn base(&self) -> &Whitted {
+        match self {
+            Self::Whitted(w) => w,
+            Self::Distributed(d) => &d.base,
+        }
+    }
+
+    /// Shadow rays per shading point and area light, for the distributed tracer.
+    fn light_samples(&self) -> Option<u32> {
+        match self {
+            Self::Whitted(_) => None,
+            Self::Distributed(d) => Some(d.light_samples),
+        }
+    }
+
+    fn render_with(
+        &self,
+        scene: &Scene,
+        geometry: &dyn strahl::geometry::Intersect,
+        control: &Control<'_>,
+    ) -> Result<Render, Cancelled> {
+        match self {
+            Self::Whitted(w) => w.render_with(scene, geometry, control),
+            Self::Distributed(d) => d.render_with(scene, geometry, control),
+        }
+    }
+}
+
+/// The distributed tracer's flags that were given, by name.
+fn distributed_flags(a: &RenderArgs) -> Vec<&'static str> {
+    [
+        ("--light-samples", a.light_samples.is_some()),
+        ("--aperture-radius", a.aperture_radius.is_some()),
+        ("--focus-distance", a.focus_distance.is_some()),
+        ("--shutter", a.shutter.is_some()),
+    ]
+    .into_iter()
+    .filter_map(|(n, on)| on.then_some(n))
+    .collect()
+}
+
+/// The scene with `--aperture-radius`, `--focus-distance` and `--shutter` applied to its
+/// camera; each flag not given keeps the scene camera's value.
+fn refocused(scene: Scene, a: &RenderArgs) -> Result<Scene, Failure> {
+    if a.aperture_radius.is_none() && a.focus_distance.is_none() && a.shutter.is_none() {
+        return Ok(scene);
+    }
+    let cam = *scene.camera();
+    let aperture = a.aperture_radius.unwrap_or(cam.aperture_radius);
+    let focus = a.focus_distance.unwrap_or(cam.focus_distance);
+    if aperture > 0.0 && focus <= 0.0 {
+        return Err(Failure(format!(
+            "--aperture-radius {aperture}: needs --focus-distance D > 0 (the scene camera has none)"
+        )));
+    }
+    let mut cam = cam.with_thin_lens(aperture, focus);
+    if let Some(sh) = a.shutter {
+        cam = cam.with_shutter(sh.open, sh.close);
+    }
+    scene
+        .with_camera(cam)
+        .map_err(|e| Failure(format!("the camera flags: {e}")))
+}
+
+/// The scene seen through a pinhole at the lens centre of its camera (the same rays through
+/// the plane of focus as the lens centre's).
+fn pinhole(scene: &Scene) -> Scene {
+    let cam = *scene.camera();
+    let pin = cam.with_thin_lens(0.0, cam.focus_distance);
+    // Dropping the aperture keeps a valid camera valid.
+    scene
+        .clone()
+        .with_camera(pin)
+        .unwrap_or_else(|_| scene.clone())
+}
+
 /// The scene with `--width` and `--height` applied.
 fn resized(scene: Scene, a: &RenderArgs) -> Result<Scene, Failure> {
     let cam = *scene.camera();
@@ -116,7 +214,7 @@ struct Output {
 }
 
 /// Builds the geometry and renders (and records the ray tree), on the current thread pool.
-fn trace(scene: &Scene, tracer: &Whitted, a: &RenderArgs) -> Result<Output, Failure> {
+fn trace(scene: &Scene, tracer: &Tracer, a: &RenderArgs) -> Result<Output, Failure> {
     let bar = progress_bar();
     let furthest = AtomicUsize::new(0);
     let report = |p: Progress| {
@@ -140,9 +238,16 @@ fn trace(scene: &Scene, tracer: &Whitted, a: &RenderArgs) -> Result<Output, Fail
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
-    let tree = a
-        .ray_tree
-        .map(|p| tracer.ray_tree(scene, &geometry, p.x, p.y).0);
+    // Whitted's ray tree through the lens centre: a pinhole (`Whitted` passes the lens sample
+    // (0, 0), a point on the rim, to a thin-lens camera).
+    let tree = a.ray_tree.map(|p| {
+        let w = tracer.base();
+        if scene.camera().is_thin_lens() {
+            w.ray_tree(&pinhole(scene), &geometry, p.x, p.y).0
+        } else {
+            w.ray_tree(scene, &geometry, p.x, p.y).0
+        }
+    });
     Ok(Output {
         render,
         tree,
@@ -166,7 +271,9 @@ fn json_str(s: &str) -> String {
 }
 
 /// `RenderStats::to_json` with the settings in front, all at the top level.
-fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Whitted, a: &RenderArgs) -> String {
+fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Tracer, a: &RenderArgs) -> String {
+    let (tracer, light_samples) = (tracer.base(), tracer.light_samples());
+    let cam = scene.camera();
     let adaptive = tracer.adaptive.map_or("null".into(), |ad| {
         format!(
             "{{\"threshold\": {}, \"max_level\": {}}}",
@@ -176,7 +283,8 @@ fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Whitted, a: &Ren
     let head = format!(
         "{{\"pipeline\": \"{}\", \"scene\": {}, \"width\": {}, \"height\": {}, \"spp\": {}, \
          \"pattern\": \"{}\", \"adaptive\": {adaptive}, \"max_depth\": {}, \"min_weight\": {}, \
-         \"fresnel\": {}, \"seed\": {}, \"threads\": {}, ",
+         \"fresnel\": {}, \"seed\": {}, \"threads\": {}, \"light_samples\": {}, \
+         \"aperture_radius\": {}, \"focus_distance\": {}, \"shutter\": [{}, {}], ",
         a.pipeline.name(),
         json_str(name),
         scene.camera().width(),
@@ -188,6 +296,11 @@ fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Whitted, a: &Ren
         tracer.fresnel,
         tracer.seed,
         out.threads,
+        light_samples.map_or("null".into(), |k| k.to_string()),
+        cam.aperture_radius,
+        cam.focus_distance,
+        cam.shutter[0],
+        cam.shutter[1],
     );
     let body = out.render.stats.to_json();
     match body.trim().strip_prefix('{') {
@@ -200,10 +313,17 @@ fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Whitted, a: &Ren
 /// `strahl render`.
 pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
     let start = Instant::now();
+    let given = distributed_flags(a);
+    if a.pipeline == Pipeline::Whitted && !given.is_empty() {
+        return Err(Failure(format!(
+            "{} need --pipeline distributed (Whitted has a pinhole camera and no shutter)",
+            given.join(", ")
+        )));
+    }
     let format = Format::of(&a.out)?;
     let obj = a.ray_tree.map(|_| obj_path(&a.ray_tree_out)).transpose()?;
     let (scene, name) = load_scene(a.scene.as_deref())?;
-    let scene = resized(scene, a)?;
+    let scene = refocused(resized(scene, a)?, a)?;
     let (width, height) = (scene.camera().width(), scene.camera().height());
     if let Some(p) = a.ray_tree {
         if p.x >= width || p.y >= height {
@@ -222,15 +342,25 @@ pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
     .into_iter()
     .filter_map(|(n, on)| on.then_some(n))
     .collect();
-    if !ignored.is_empty() {
+    if a.pipeline == Pipeline::Whitted && !ignored.is_empty() {
         eprintln!(
             "note: the {} pipeline ignores {} (a pinhole camera, ideal mirrors and glass)",
             a.pipeline.name(),
             ignored.join(", ")
         );
     }
-    let tracer = match a.pipeline {
-        Pipeline::Whitted => whitted(a),
+    if a.pipeline == Pipeline::Distributed && a.ray_tree.is_some() {
+        eprintln!(
+            "note: --ray-tree records the Whitted ray tree (pinhole camera, ideal mirrors and \
+             glass, one shadow ray per light)"
+        );
+    }
+    let tracer = Tracer::of(a);
+    // Whitted ignores the lens: render through its centre, not through the rim point that
+    // `Whitted` would take for a thin-lens camera.
+    let scene = match tracer {
+        Tracer::Whitted(_) if f.aperture => pinhole(&scene),
+        _ => scene,
     };
     let out = match a.threads {
         None => trace(&scene, &tracer, a)?,
@@ -264,9 +394,20 @@ pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
     }
 
     let s = &out.render.stats;
-    let sampling = match tracer.adaptive {
+    let sampling = match tracer.base().adaptive {
         Some(ad) => format!("adaptive to depth {}", ad.max_level),
-        None => format!("{} spp {}", tracer.samples_per_pixel, tracer.pattern),
+        None => format!(
+            "{} spp {}",
+            tracer.base().samples_per_pixel,
+            tracer.base().pattern
+        ),
+    };
+    let sampling = match tracer.light_samples() {
+        Some(k) => format!(
+            "{sampling}, {k} light sample{}",
+            if k == 1 { "" } else { "s" }
+        ),
+        None => sampling,
     };
     eprintln!(
         "wrote {} ({width}×{height}, {}, {sampling}, {} thread{}): render {:.2} s, {} rays \

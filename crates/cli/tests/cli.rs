@@ -5,7 +5,7 @@ use std::process::{Command, Output};
 
 use serde_json::Value;
 use strahl::sampling::Pattern;
-use strahl::trace::Whitted;
+use strahl::trace::{Distributed, Whitted};
 
 /// A fresh folder for one test.
 fn dir(name: &str) -> PathBuf {
@@ -159,8 +159,9 @@ fn bad_arguments_fail_without_a_panic() {
         &["render", "--frobnicate"],
     ] {
         let o = strahl(&d, args);
-        assert!(!o.status.success(), "{args:?} succeeded");
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {}", stderr(&o));
         assert!(!stderr(&o).contains("panicked"), "{args:?}: {}", stderr(&o));
+        assert_eq!(stderr(&o).lines().count(), 1, "{args:?}: {}", stderr(&o));
     }
     // Errors found after parsing: exit status 1 and one line.
     let small = ["render", "--width", "4", "--height", "4"];
@@ -223,6 +224,224 @@ fn images_do_not_depend_on_the_thread_count() {
         let two = exr_bytes(&d, "two.exr", &[extra, &["--threads", "2"]].concat());
         assert_eq!(one, two, "{extra:?}");
     }
+}
+
+/// The stats JSON of the box at 16 × 16 with the distributed tracer and `extra` arguments.
+fn distributed_stats(d: &Path, extra: &[&str]) -> Value {
+    let args = [
+        "render",
+        "--pipeline",
+        "distributed",
+        "--width",
+        "16",
+        "--height",
+        "16",
+        "--stats",
+        "s.json",
+    ];
+    let o = ok(d, &[&args[..], extra].concat());
+    assert!(!stderr(&o).contains("note:"), "{}", stderr(&o));
+    json(&d.join("s.json"))
+}
+
+/// The stats' `shutter` [open, close].
+fn shutter(j: &Value) -> [f64; 2] {
+    let s = j["shutter"].as_array().unwrap();
+    [s[0].as_f64().unwrap(), s[1].as_f64().unwrap()]
+}
+
+#[test]
+fn distributed_stats_count_the_samples_the_scene_needs() {
+    let d = dir("distributed-stats");
+    // The box: one area light, no aperture, no motion, no gloss.
+    let j = distributed_stats(&d, &[]);
+    let drawn = &j["samples"];
+    assert!(drawn["light"].as_u64().unwrap() > 0, "{j}");
+    for kind in ["lens", "time", "gloss"] {
+        assert_eq!(drawn[kind].as_u64(), Some(0), "{kind}: {j}");
+    }
+    assert_eq!(j["pipeline"], "distributed");
+    assert_eq!(j["light_samples"].as_u64(), Some(1));
+    assert_eq!(j["aperture_radius"].as_f64(), Some(0.0));
+    assert_eq!(shutter(&j), [0.0, 0.0]);
+    // One light point per shading point (one per eye ray at most: no mirrors, one light, K
+    // = 1); a shadow ray for each that faces the light, so never more shadow rays than points.
+    let (light, shadow) = (
+        drawn["light"].as_u64().unwrap(),
+        j["rays"]["shadow"].as_u64().unwrap(),
+    );
+    assert!(light <= 256 && shadow <= light, "{j}");
+    // A lens: one lens point per pixel sample.
+    for spp in [1u64, 3] {
+        let s = spp.to_string();
+        let j = distributed_stats(
+            &d,
+            &[
+                "--aperture-radius",
+                "20",
+                "--focus-distance",
+                "1000",
+                "--spp",
+                &s,
+                "--light-samples",
+                "4",
+            ],
+        );
+        assert_eq!(j["samples"]["lens"].as_u64(), Some(256 * spp), "{j}");
+        assert_eq!(j["pixel_samples"].as_u64(), Some(256 * spp), "{j}");
+        assert_eq!(j["samples"]["time"].as_u64(), Some(0), "{j}");
+        assert_eq!(j["aperture_radius"].as_f64(), Some(20.0));
+        assert_eq!(j["focus_distance"].as_f64(), Some(1000.0));
+        assert_eq!(j["light_samples"].as_u64(), Some(4));
+    }
+    // A shutter without motion draws no time samples.
+    let j = distributed_stats(&d, &["--shutter", "0,1"]);
+    assert_eq!(j["samples"]["time"].as_u64(), Some(0), "{j}");
+    assert_eq!(shutter(&j), [0.0, 1.0]);
+}
+
+#[test]
+fn bad_distributed_arguments_are_one_line_errors() {
+    let d = dir("distributed-bad");
+    let dist = [
+        "render",
+        "--pipeline",
+        "distributed",
+        "--width",
+        "4",
+        "--height",
+        "4",
+    ];
+    // Rejected while parsing (clap's usage errors, status 2).
+    for extra in [
+        &["--light-samples", "0"][..],
+        &["--light-samples", "-1"],
+        &["--shutter", "1,0"],
+        &["--shutter", "x"],
+        &["--shutter", "0,nan"],
+        &["--aperture-radius", "-1"],
+        &["--focus-distance", "0"],
+    ] {
+        let o = strahl(&d, &[&dist[..], extra].concat());
+        let err = stderr(&o);
+        assert_eq!(o.status.code(), Some(2), "{extra:?}: {err}");
+        assert!(!err.contains("panicked"), "{extra:?}: {err}");
+        assert!(err.starts_with("strahl: "), "{err}");
+        assert_eq!(err.lines().count(), 1, "{err}");
+        assert!(err.contains(extra[0]) || err.contains(extra[1]), "{err}");
+    }
+    // Found after parsing: status 1, one line.
+    let err = one_line_error(&strahl(
+        &d,
+        &[&dist[..], &["--aperture-radius", "5"]].concat(),
+    ));
+    assert!(err.contains("--focus-distance"), "{err}");
+    let err = one_line_error(&strahl(
+        &d,
+        &["render", "--light-samples", "2", "--shutter", "0,1"],
+    ));
+    assert!(
+        err.contains("--light-samples, --shutter need --pipeline distributed"),
+        "{err}"
+    );
+    assert!(!d.join("out").exists(), "nothing is written for bad flags");
+}
+
+/// The CLI's distributed render equals the library's with the same camera and settings.
+#[test]
+fn distributed_exr_is_the_library_render() {
+    let d = dir("distributed-exr");
+    let flags = [
+        "--pipeline",
+        "distributed",
+        "--spp",
+        "2",
+        "--seed",
+        "3",
+        "--light-samples",
+        "4",
+        "--aperture-radius",
+        "20",
+        "--focus-distance",
+        "1000",
+        "--shutter",
+        "0,1",
+    ];
+    exr_bytes(&d, "a.exr", &flags);
+    let image = strahl::io::image::read_exr(d.join("a.exr")).unwrap();
+    let scene = strahl::scene::presets::cornell_box();
+    let camera = scene
+        .camera()
+        .with_resolution(16, 16)
+        .with_thin_lens(20.0, 1000.0)
+        .with_shutter(0.0, 1.0);
+    let scene = scene.clone().with_camera(camera).unwrap();
+    let tracer = Distributed {
+        base: Whitted {
+            samples_per_pixel: 2,
+            pattern: Pattern::Jittered,
+            seed: 3,
+            ..Whitted::default()
+        },
+        light_samples: 4,
+    };
+    let render = tracer.render(&scene, &strahl::geometry_of(&scene));
+    assert_eq!(image, render.film.to_image());
+    // And it is not the Whitted render: the lens and the light were sampled.
+    assert!(render.stats.drawn.lens > 0 && render.stats.drawn.light > 0);
+}
+
+#[test]
+fn distributed_images_do_not_depend_on_the_thread_count() {
+    let d = dir("distributed-threads");
+    let extra = [
+        "--pipeline",
+        "distributed",
+        "--spp",
+        "3",
+        "--light-samples",
+        "2",
+        "--aperture-radius",
+        "20",
+        "--focus-distance",
+        "900",
+    ];
+    let one = exr_bytes(&d, "one.exr", &[&extra[..], &["--threads", "1"]].concat());
+    let two = exr_bytes(&d, "two.exr", &[&extra[..], &["--threads", "2"]].concat());
+    assert_eq!(one, two);
+}
+
+#[test]
+fn the_distributed_ray_tree_starts_at_the_lens_centre() {
+    let d = dir("distributed-tree");
+    let o = ok(
+        &d,
+        &[
+            "render",
+            "--pipeline",
+            "distributed",
+            "--width",
+            "16",
+            "--height",
+            "16",
+            "--aperture-radius",
+            "20",
+            "--focus-distance",
+            "1000",
+            "--ray-tree",
+            "8,8",
+        ],
+    );
+    assert!(stderr(&o).contains("note: --ray-tree records the Whitted ray tree"));
+    let j = json(&d.join("out/ray-tree.json"));
+    let origin: Vec<f64> = j["nodes"][0]["origin"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|c| c.as_f64().unwrap())
+        .collect();
+    // The box's camera position.
+    assert_eq!(origin, [278.0, 273.0, -800.0], "{j}");
 }
 
 #[test]

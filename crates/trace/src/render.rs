@@ -190,7 +190,8 @@ impl Whitted {
         let mut dist = view
             .light_samples
             .map(|k| Dist::new(pixel, index, self.seed, k));
-        let (mut lens, mut time) = (Vec2::ZERO, 0.0);
+        // The lens centre (the concentric map sends (½, ½) to the disk centre) unless sampled.
+        let (mut lens, mut time) = (Vec2::splat(0.5), 0.0);
         if let Some(d) = dist.as_mut() {
             if camera.is_thin_lens() {
                 lens = d.lens();
