@@ -1,0 +1,135 @@
+#!/usr/bin/env python3
+"""Render tests/scenes/cornell-box with Mitsuba 3 as a peer reference for strahl.
+
+The scene follows tests/scenes/cornell-box/README.md: every OBJ becomes an
+'obj' shape with face_normals=True (flat, one-sided, normal from the winding)
+and a Lambertian RGB 'diffuse' BSDF; light.obj gets a black BSDF and a
+one-sided 'area' emitter of radiance (17, 12, 4). Its winding gives the
+normal (0, -1, 0) in Mitsuba too (checked by --check-orientation, which also
+checks that the red wall is on the image's left). The camera is a pinhole
+at (278, 273, -800) looking at (278, 273, 0), up +y, vertical fov 39.307648
+degrees; the film uses a box reconstruction filter, so a pixel is the plain
+mean radiance over its square. Mitsuba's look_at puts camera +x at
+cross(up, dir) = world +x and its film x grows towards camera -x, so image
+right = world -x as the README wants: no flip is applied (the check verifies).
+
+Depth: --depth 2 = direct light (emitted + one bounce), --depth -1 = full GI.
+The render time printed is the wall time of mi.render() plus forcing the
+image (np.array), for the runs after --warmup untimed runs (default 1), so
+LLVM JIT compilation and scene loading are not counted. Threads: drjit's
+pool is set to --threads (default 2). The sampler is 'multijitter': Mitsuba
+rounds a non-square spp up (8192 -> 8280, 512 -> 528) and such counts cost
+about 1.6x more per sample than squares (256, 1024, 4096).
+
+Usage:
+  python3 tools/peers/mitsuba_cornell.py --depth 2 --spp 256 --timed 3 \
+      --out target/peers/mitsuba_direct_256spp.exr
+  python3 tools/peers/mitsuba_cornell.py --check-orientation
+"""
+import argparse
+import os
+import statistics
+import sys
+import time
+
+import drjit as dr
+import mitsuba as mi
+import numpy as np
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+SCENE_DIR = os.path.join(HERE, "..", "..", "tests", "scenes", "cornell-box")
+# object -> diffuse reflectance (scene.toml)
+WHITE, RED, GREEN = [0.725, 0.71, 0.68], [0.63, 0.065, 0.05], [0.14, 0.45, 0.091]
+OBJECTS = {"floor": WHITE, "ceiling": WHITE, "back_wall": WHITE, "left_wall": RED,
+           "right_wall": GREEN, "short_block": WHITE, "tall_block": WHITE,
+           "light": [0.0, 0.0, 0.0]}
+EMISSION = [17.0, 12.0, 4.0]
+
+
+def scene_dict(depth, res):
+    d = {"type": "scene",
+         "integrator": {"type": "path", "max_depth": depth},
+         "sensor": {"type": "perspective", "fov": 39.307648, "fov_axis": "y",
+                    "to_world": mi.ScalarTransform4f().look_at(
+                        origin=[278, 273, -800], target=[278, 273, 0], up=[0, 1, 0]),
+                    "sampler": {"type": "multijitter", "sample_count": 4},
+                    "film": {"type": "hdrfilm", "width": res, "height": res,
+                             "pixel_format": "rgb", "component_format": "float32",
+                             "rfilter": {"type": "box"}}}}
+    for name, rho in OBJECTS.items():
+        shape = {"type": "obj", "filename": os.path.join(SCENE_DIR, name + ".obj"),
+                 "face_normals": True,
+                 "bsdf": {"type": "diffuse",
+                          "reflectance": {"type": "rgb", "value": rho}}}
+        if name == "light":
+            shape["emitter"] = {"type": "area",
+                                "radiance": {"type": "rgb", "value": EMISSION}}
+        d[name] = shape
+    return d
+
+
+def render(scene, spp, seed):
+    """Render and force evaluation; returns an (H, W, 3) float32 array."""
+    return np.array(mi.render(scene, spp=spp, seed=seed), dtype=np.float32)[..., :3]
+
+
+def check_orientation():
+    scene = mi.load_dict(scene_dict(2, 64))
+    img = render(scene, 64, 0)
+    left, right = img[:, :16, 0].mean(), img[:, -16:, 0].mean()
+    print(f"64x64 mean red: left 16 columns {left:.4f}, right 16 columns {right:.4f}")
+    light = [s for s in scene.shapes() if s.id() == "light"][0]
+    ny = np.array(light.sample_position(0.0, mi.Point2f(0.3, 0.6)).n.y).ravel()[0]
+    print(f"light normal y in Mitsuba: {ny:+.6f}")
+    ok = left > right and ny < -0.999
+    print("orientation OK (red wall on the left, light faces down)" if ok else "MIRRORED/WRONG")
+    return 0 if ok else 1
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__,
+                                formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--variant", default="llvm_ad_rgb")
+    p.add_argument("--depth", type=int, default=2, help="2 = direct, -1 = full GI")
+    p.add_argument("--spp", type=int, default=256)
+    p.add_argument("--res", type=int, default=256)
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--threads", type=int, default=2)
+    p.add_argument("--warmup", type=int, default=1, help="untimed renders first")
+    p.add_argument("--timed", type=int, default=1,
+                   help="timed renders (seeds seed..seed+timed-1); the last one is written")
+    p.add_argument("--out", help="EXR to write")
+    p.add_argument("--check-orientation", action="store_true")
+    a = p.parse_args()
+
+    mi.set_variant(a.variant)
+    dr.set_thread_count(a.threads)
+    mi.set_log_level(mi.LogLevel.Warn)
+    if a.check_orientation:
+        return check_orientation()
+
+    scene = mi.load_dict(scene_dict(a.depth, a.res))
+    for i in range(a.warmup):
+        render(scene, a.spp, a.seed + 1000 + i)
+    times, img = [], None
+    for i in range(a.timed):
+        t0, c0 = time.perf_counter(), time.process_time()
+        img = render(scene, a.spp, a.seed + i)
+        times.append((time.perf_counter() - t0, time.process_time() - c0))
+    walls = [t for t, _ in times]
+    print(f"variant {a.variant}, mitsuba {mi.__version__}, drjit {dr.__version__}, "
+          f"threads {dr.thread_count()}, depth {a.depth}, {a.res}x{a.res}, spp {a.spp} "
+          f"seeds {a.seed}..{a.seed + a.timed - 1}")
+    print("render wall times [s]:", " ".join(f"{t:.3f}" for t in walls),
+          f"| median {statistics.median(walls):.3f}",
+          "| cpu [s]:", " ".join(f"{c:.2f}" for _, c in times))
+    print("per-channel mean:", " ".join(f"{m:.6f}" for m in img.reshape(-1, 3).mean(0)))
+    if a.out:
+        os.makedirs(os.path.dirname(os.path.abspath(a.out)), exist_ok=True)
+        mi.Bitmap(img).write(a.out)
+        print("wrote", a.out)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
