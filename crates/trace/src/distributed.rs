@@ -29,7 +29,7 @@
 //! render is the Whitted render, bit for bit.
 
 use glam::{UVec2, Vec2, Vec3};
-use strahl_geometry::{Frame, Intersect, Ray, SurfacePoint};
+use strahl_geometry::{Frame, Intersect, Ray, Sphere, SurfacePoint};
 use strahl_sampling::warp::{
     sample_sphere_solid_angle, sphere_solid_angle_pdf, square_to_phong_lobe, square_to_triangle,
 };
@@ -182,8 +182,11 @@ pub(crate) fn sample_emitter(
     material: &Material,
     dist: &mut Dist,
     stats: &mut RenderStats,
+    time: f32,
 ) -> Vec3 {
     let k = dist.light_samples;
+    // A moving emitter is sampled where it is at the ray's time.
+    let shift = time * emitter.motion;
     let grid = strata(k);
     let mut sum = Vec3::ZERO;
     for i in 0..k {
@@ -208,7 +211,7 @@ pub(crate) fn sample_emitter(
                 let ux = ((u.x - lo) / (cdf[t] - lo).max(f32::MIN_POSITIVE))
                     .clamp(0.0, 1.0 - f32::EPSILON);
                 let tri = &triangles[t];
-                let y = tri.point(square_to_triangle(Vec2::new(ux, u.y)));
+                let y = tri.point(square_to_triangle(Vec2::new(ux, u.y))) + shift;
                 let ny = tri.normal().unwrap_or(Vec3::ZERO);
                 let to = y - at.point;
                 let r2 = to.length_squared();
@@ -223,11 +226,12 @@ pub(crate) fn sample_emitter(
                     magnitude: *magnitude,
                 };
                 stats.rays.shadow += 1;
-                if !geometry.occluded(&at.spawn_between(&target)) {
+                if !geometry.occluded(&at.spawn_between(&target).with_time(time)) {
                     sum += brdf(l) * emitter.radiance * (cos_x * cos_y / r2 * area);
                 }
             }
             EmitterShape::Sphere(s) => {
+                let s = &Sphere::new(s.center + shift, s.radius);
                 let Some(l) = sample_sphere_solid_angle(u, at.point, s.center, s.radius) else {
                     continue;
                 };
@@ -250,7 +254,7 @@ pub(crate) fn sample_emitter(
                     magnitude: s.center.abs().max_element() + s.radius,
                 };
                 stats.rays.shadow += 1;
-                if !geometry.occluded(&at.spawn_between(&target)) {
+                if !geometry.occluded(&at.spawn_between(&target).with_time(time)) {
                     sum += brdf(l) * emitter.radiance * (cos_x / pdf);
                 }
             }

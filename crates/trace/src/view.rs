@@ -28,7 +28,9 @@ pub(crate) enum PointLight {
 pub(crate) struct Emitter {
     /// Emitted radiance L_e.
     pub(crate) radiance: Vec3,
-    /// Its surface.
+    /// Its displacement over the shutter interval.
+    pub(crate) motion: Vec3,
+    /// Its surface (at shutter open).
     pub(crate) shape: EmitterShape,
 }
 
@@ -84,6 +86,8 @@ pub(crate) struct View<'a> {
     pub(crate) owner: Vec<u32>,
     pub(crate) lights: Vec<PointLight>,
     pub(crate) emitters: Vec<Emitter>,
+    /// Each primitive's displacement over the shutter interval; empty if nothing moves.
+    pub(crate) motion: Vec<Vec3>,
     /// `Some(K)` for the distributed tracer: K shadow rays per area light.
     pub(crate) light_samples: Option<u32>,
     /// Whether rays sample the shutter: something moves and the shutter is open over an
@@ -98,7 +102,12 @@ impl<'a> View<'a> {
         geometry: &'a dyn Intersect,
         light_samples: Option<u32>,
     ) -> Self {
-        let (primitives, owner, _) = scene.primitives();
+        let (primitives, owner, motion) = scene.primitives();
+        let motion = if motion.iter().all(|m| *m == Vec3::ZERO) {
+            Vec::new()
+        } else {
+            motion
+        };
         let mut lights: Vec<PointLight> = scene
             .lights()
             .iter()
@@ -119,6 +128,7 @@ impl<'a> View<'a> {
             let emitter = emitters.len();
             emitters.push(Emitter {
                 radiance,
+                motion: object.motion,
                 shape: emitter_shape(&object.shape),
             });
             let light = match &object.shape {
@@ -172,6 +182,7 @@ impl<'a> View<'a> {
             owner,
             lights,
             emitters,
+            motion,
             light_samples,
             blur,
         }

@@ -148,7 +148,11 @@ impl Whitted {
         };
         let prim = &view.primitives[hit.primitive as usize];
         let material = *view.material(hit.primitive);
-        let at = prim.surface(ray, &hit);
+        // A moving primitive is where it is at the ray's time.
+        let at = match view.motion.get(hit.primitive as usize) {
+            Some(&m) if m != Vec3::ZERO => prim.translated(ray.time * m).surface(ray, &hit),
+            _ => prim.surface(ray, &hit),
+        };
         let d = ray.direction.normalize();
         let front = at.normal.dot(d) < 0.0;
         let n = if front { at.normal } else { -at.normal };
@@ -170,6 +174,7 @@ impl Whitted {
                         &material,
                         dist,
                         cx.stats,
+                        ray.time,
                     );
                     continue;
                 }
@@ -183,7 +188,8 @@ impl Whitted {
                 let shadow = match light {
                     crate::view::PointLight::Area { at: lat, .. } => at.spawn_between(lat),
                     crate::view::PointLight::Point { position, .. } => at.spawn_to(*position),
-                };
+                }
+                .with_time(ray.time);
                 cx.stats.rays.shadow += 1;
                 let blocked = view.geometry.occluded(&shadow);
                 let brdf = material.diffuse_brdf() + material.phong_brdf(reflect(-l, n).dot(-d));
@@ -292,7 +298,8 @@ impl Whitted {
                 RayKind::Reflection => cx.stats.rays.reflection += 1,
                 _ => cx.stats.rays.refraction += 1,
             }
-            radiance += k * self.trace(view, &at.spawn(dir), depth + 1, w, kind, node, cx);
+            let next = at.spawn(dir).with_time(ray.time);
+            radiance += k * self.trace(view, &next, depth + 1, w, kind, node, cx);
         }
         let object = view.object_name(hit.primitive).to_string();
         self.finish(

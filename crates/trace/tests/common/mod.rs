@@ -45,3 +45,38 @@ pub(crate) fn rel_err(a: Vec3, b: DVec3) -> f64 {
     let a = a.as_dvec3();
     (a - b).abs().max_element() / b.abs().max_element()
 }
+
+/// The irradiance at `p` (unit normal `n`) from a uniformly emitting planar polygon of
+/// radiance `le` with vertices `v` (either winding), fully above the tangent plane of `p`, by
+/// Lambert's formula (f64): `E = (L/2) |Σᵢ βᵢ n · (uᵢ × uᵢ₊₁)/|uᵢ × uᵢ₊₁||` with uᵢ the unit
+/// vectors from `p` to the vertices and βᵢ = acos(uᵢ · uᵢ₊₁) the angle each edge subtends.
+pub(crate) fn polygon_irradiance(le: f64, p: DVec3, n: DVec3, v: &[DVec3]) -> f64 {
+    let u: Vec<DVec3> = v.iter().map(|&q| (q - p).normalize()).collect();
+    let mut sum = 0.0;
+    for i in 0..u.len() {
+        let (a, b) = (u[i], u[(i + 1) % u.len()]);
+        let c = a.cross(b);
+        let len = c.length();
+        if len == 0.0 {
+            continue;
+        }
+        sum += a.dot(b).clamp(-1.0, 1.0).acos() * n.dot(c) / len;
+    }
+    0.5 * le * sum.abs()
+}
+
+/// The irradiance at `p` (normal `n`) from an axis-aligned emitting rectangle
+/// `[x0, x1] × [z0, z1]` in the plane y = `h` (empty rectangles give 0).
+pub(crate) fn rect_irradiance(le: f64, p: DVec3, n: DVec3, r: [f64; 4], h: f64) -> f64 {
+    let [x0, x1, z0, z1] = r;
+    if x1 <= x0 || z1 <= z0 {
+        return 0.0;
+    }
+    let v = [
+        DVec3::new(x0, h, z0),
+        DVec3::new(x1, h, z0),
+        DVec3::new(x1, h, z1),
+        DVec3::new(x0, h, z1),
+    ];
+    polygon_irradiance(le, p, n, &v)
+}
