@@ -45,6 +45,7 @@ fn distributed(spp: u32, light_samples: u32, seed: u64) -> Distributed {
             ..Whitted::default()
         },
         light_samples,
+        stratified: true,
     }
 }
 
@@ -68,6 +69,7 @@ fn overhead() {
     let d = Distributed {
         base: w,
         light_samples: 1,
+        stratified: true,
     };
     // Warm up, and check that the two agree.
     let (a, b) = (w.render(&scene, &geometry), d.render(&scene, &geometry));

@@ -86,6 +86,7 @@ impl Tracer {
             Pipeline::Distributed => Self::Distributed(Distributed {
                 base: whitted(a),
                 light_samples: a.light_samples.unwrap_or(1),
+                stratified: true,
             }),
         }
     }

@@ -384,6 +384,7 @@ fn distributed_exr_is_the_library_render() {
             ..Whitted::default()
         },
         light_samples: 4,
+        stratified: true,
     };
     let render = tracer.render(&scene, &strahl::geometry_of(&scene));
     assert_eq!(image, render.film.to_image());

@@ -30,6 +30,7 @@
 
 use glam::{UVec2, Vec2, Vec3};
 use strahl_geometry::{Frame, Intersect, Ray, Sphere, SurfacePoint};
+use strahl_sampling::hash::hash4;
 use strahl_sampling::warp::{
     sample_sphere_solid_angle, sphere_solid_angle_pdf, square_to_phong_lobe, square_to_triangle,
 };
@@ -58,6 +59,14 @@ pub struct Distributed {
     pub base: Whitted,
     /// Shadow rays per shading point and area light.
     pub light_samples: u32,
+    /// Stratify the light samples of the eye rays' hits across the pixel's samples: the
+    /// `spp · light_samples` points of a pixel go one to each cell of a `strata(spp · K)` grid,
+    /// pixel sample i taking the cells of a per-pixel random permutation π(i) (Kensler 2013,
+    /// "Correlated Multi-Jittered Sampling"), so that film position and light point stay
+    /// independent and the estimate unbiased. Deeper bounces and adaptive supersampling draw
+    /// independent points. `false`: every light point independent (the plain Monte Carlo
+    /// estimator, error ∝ 1/√spp).
+    pub stratified: bool,
 }
 
 impl Default for Distributed {
@@ -70,6 +79,7 @@ impl Default for Distributed {
                 ..Whitted::default()
             },
             light_samples: 1,
+            stratified: true,
         }
     }
 }
@@ -102,8 +112,14 @@ impl Distributed {
         control: &Control<'_>,
     ) -> Result<Render, Cancelled> {
         assert!(self.light_samples > 0, "light_samples must be at least 1");
+        let stratified = self.stratified && self.base.adaptive.is_none();
+        let spp = if stratified {
+            self.base.samples_per_pixel
+        } else {
+            0
+        };
         self.base
-            .render_frame(scene, geometry, control, Some(self.light_samples))
+            .render_frame(scene, geometry, control, Some((self.light_samples, spp)))
     }
 }
 
@@ -116,17 +132,49 @@ pub(crate) struct Dist {
     sampler: Option<PixelSampler>,
     /// Shadow rays per shading point and area light.
     pub(crate) light_samples: u32,
+    /// Samples per pixel for stratification across them (0: no stratification).
+    spp: u32,
+    /// Area lights sampled so far at the eye ray's hit (each gets its own permutation).
+    emitters_seen: u32,
 }
 
 impl Dist {
-    pub(crate) fn new(pixel: UVec2, index: u32, seed: u64, light_samples: u32) -> Self {
+    pub(crate) fn new(pixel: UVec2, index: u32, seed: u64, light_samples: u32, spp: u32) -> Self {
         Self {
             pixel,
             index,
             seed,
             sampler: None,
             light_samples,
+            spp,
+            emitters_seen: 0,
         }
+    }
+
+    /// The point in [0, 1)² of light sample `k` at a hit of depth `depth`: stratified across
+    /// the pixel's samples at depth 0 (see [`Distributed::stratified`]), else jittered within
+    /// the shading point's own `strata(K)` grid.
+    fn light_point(&mut self, k: u32, depth: u32) -> Vec2 {
+        let big_k = self.light_samples;
+        let jitter = self.next_2d();
+        let (cell, n) = if depth == 0 && self.spp > 0 && self.index < self.spp {
+            let salt = hash4(
+                u64::from(self.pixel.x),
+                u64::from(self.pixel.y),
+                self.seed,
+                0x4c49_4748_5400 + u64::from(self.emitters_seen),
+            );
+            let i = permute(self.index, self.spp, salt as u32);
+            (i * big_k + k, self.spp * big_k)
+        } else {
+            (k, big_k)
+        };
+        let grid = strata(n);
+        Vec2::new(
+            ((cell % grid.x) as f32 + jitter.x) / grid.x as f32,
+            ((cell / grid.x) as f32 + jitter.y) / grid.y as f32,
+        )
+        .min(Vec2::splat(1.0 - f32::EPSILON))
     }
 
     fn sampler(&mut self) -> &mut PixelSampler {
@@ -183,18 +231,15 @@ pub(crate) fn sample_emitter(
     dist: &mut Dist,
     stats: &mut RenderStats,
     time: f32,
+    depth: u32,
 ) -> Vec3 {
     let k = dist.light_samples;
     // A moving emitter is sampled where it is at the ray's time.
     let shift = time * emitter.motion;
-    let grid = strata(k);
+
     let mut sum = Vec3::ZERO;
     for i in 0..k {
-        let u = dist.next_2d();
-        let u = Vec2::new(
-            ((i % grid.x) as f32 + u.x) / grid.x as f32,
-            ((i / grid.x) as f32 + u.y) / grid.y as f32,
-        );
+        let u = dist.light_point(i, depth);
         stats.drawn.light += 1;
         let brdf = |l: Vec3| {
             material.diffuse_brdf() + material.phong_brdf(crate::optics::reflect(-l, n).dot(-d))
@@ -260,5 +305,63 @@ pub(crate) fn sample_emitter(
             }
         }
     }
+    if depth == 0 {
+        dist.emitters_seen += 1;
+    }
     sum / k as f32
+}
+
+/// A pseudo-random permutation of `0..n` applied to `i`, selected by `salt`: Kensler's
+/// hash-based permutation ("Correlated Multi-Jittered Sampling", Pixar 2013, §3), by cycle
+/// walking over the next power of two.
+fn permute(mut i: u32, n: u32, salt: u32) -> u32 {
+    let p = salt;
+    let mut w = n.wrapping_sub(1);
+    w |= w >> 1;
+    w |= w >> 2;
+    w |= w >> 4;
+    w |= w >> 8;
+    w |= w >> 16;
+    loop {
+        i ^= p;
+        i = i.wrapping_mul(0xe170_893d);
+        i ^= p >> 16;
+        i ^= (i & w) >> 4;
+        i ^= p >> 8;
+        i = i.wrapping_mul(0x0929_eb3f);
+        i ^= p >> 23;
+        i ^= (i & w) >> 1;
+        i = i.wrapping_mul(1 | (p >> 27));
+        i = i.wrapping_mul(0x6935_fa69);
+        i ^= (i & w) >> 11;
+        i = i.wrapping_mul(0x74dc_b303);
+        i ^= (i & w) >> 2;
+        i = i.wrapping_mul(0x9e50_1cc3);
+        i ^= (i & w) >> 2;
+        i = i.wrapping_mul(0xc860_a3df);
+        i &= w;
+        i ^= i >> 5;
+        if i < n {
+            return (i.wrapping_add(p)) % n;
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::permute;
+
+    #[test]
+    fn permute_is_a_permutation() {
+        for n in [1u32, 2, 3, 7, 16, 100, 256, 1000] {
+            for salt in [0u32, 1, 0xdead_beef, 12345] {
+                let mut seen = vec![false; n as usize];
+                for i in 0..n {
+                    let j = permute(i, n, salt) as usize;
+                    assert!(!seen[j], "n {n} salt {salt}: {j} twice");
+                    seen[j] = true;
+                }
+            }
+        }
+    }
 }

@@ -95,7 +95,7 @@ impl Whitted {
         scene: &Scene,
         geometry: &dyn Intersect,
         control: &Control<'_>,
-        light_samples: Option<u32>,
+        light_samples: Option<(u32, u32)>,
     ) -> Result<Render, Cancelled> {
         let start = Instant::now();
         let view = View::new(scene, geometry, light_samples);
@@ -189,7 +189,7 @@ impl Whitted {
         let camera = view.scene.camera();
         let mut dist = view
             .light_samples
-            .map(|k| Dist::new(pixel, index, self.seed, k));
+            .map(|(k, spp)| Dist::new(pixel, index, self.seed, k, spp));
         // The lens centre (the concentric map sends (½, ½) to the disk centre) unless sampled.
         let (mut lens, mut time) = (Vec2::splat(0.5), 0.0);
         if let Some(d) = dist.as_mut() {

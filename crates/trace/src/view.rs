@@ -88,8 +88,9 @@ pub(crate) struct View<'a> {
     pub(crate) emitters: Vec<Emitter>,
     /// Each primitive's displacement over the shutter interval; empty if nothing moves.
     pub(crate) motion: Vec<Vec3>,
-    /// `Some(K)` for the distributed tracer: K shadow rays per area light.
-    pub(crate) light_samples: Option<u32>,
+    /// `Some((K, spp))` for the distributed tracer: K shadow rays per area light, and the
+    /// samples per pixel to stratify across (0: none).
+    pub(crate) light_samples: Option<(u32, u32)>,
     /// Whether rays sample the shutter: something moves and the shutter is open over an
     /// interval.
     pub(crate) blur: bool,
@@ -100,7 +101,7 @@ impl<'a> View<'a> {
     pub(crate) fn new(
         scene: &'a Scene,
         geometry: &'a dyn Intersect,
-        light_samples: Option<u32>,
+        light_samples: Option<(u32, u32)>,
     ) -> Self {
         let (primitives, owner, motion) = scene.primitives();
         let motion = if motion.iter().all(|m| *m == Vec3::ZERO) {

@@ -175,6 +175,7 @@ impl Whitted {
                         dist,
                         cx.stats,
                         ray.time,
+                        depth,
                     );
                     continue;
                 }

@@ -24,6 +24,7 @@ fn distributed(spp: u32, seed: u64) -> Distributed {
             ..Whitted::default()
         },
         light_samples: 1,
+        stratified: false,
     }
 }
 

@@ -82,6 +82,7 @@ fn glossy_mirror_reflects_the_lobe_share_of_a_cone() {
                 ..Whitted::default()
             },
             light_samples: 1,
+            stratified: false,
         };
         let r = d.render(&scene, &geometry(&scene));
         let samples = 16 * u64::from(spp);
@@ -120,6 +121,7 @@ fn ideal_mirror_draws_no_lobe_directions() {
             ..Whitted::default()
         },
         light_samples: 1,
+        stratified: false,
     };
     let r = d.render(&scene, &geometry(&scene));
     assert_eq!(r.stats.drawn.gloss, 0);

@@ -30,6 +30,7 @@ fn distributed(spp: u32) -> Distributed {
             ..Whitted::default()
         },
         light_samples: 1,
+        stratified: false,
     }
 }
 

@@ -179,6 +179,7 @@ fn distributed(spp: u32, light_samples: u32, seed: u64) -> Distributed {
             ..Whitted::default()
         },
         light_samples,
+        stratified: false,
     }
 }
 
@@ -330,4 +331,39 @@ fn stratified_light_samples_beat_independent_ones() {
         * ((one.mse_se() / one.mse()).powi(2) + (four.mse_se() / four.mse()).powi(2)).sqrt();
     eprintln!("light samples: RMSE(K=1) / RMSE(K=4) = {ratio:.3} ± {se:.3}");
     assert!(ratio > 2.0 - 4.0 * se, "gain {ratio} (se {se})");
+}
+
+/// Stratifying the light points across a pixel's samples (the default) stays unbiased and beats
+/// independent light points at equal cost. Each pixel's estimate uses its own permutation and
+/// jitter, so per-pixel errors are independent across pixels: the mean signed error over N
+/// pixels has standard error √(mean e² / N); it must be within 4 of them of 0.
+#[test]
+fn stratified_across_pixel_samples_is_unbiased_and_better() {
+    let scene = scene(true);
+    let geo = geometry(&scene);
+    let reference = reference(scene.camera(), true);
+    for spp in [16u32, 64] {
+        let independent = distributed(spp, 1, 7).render(&scene, &geo);
+        let stratified = Distributed {
+            stratified: true,
+            ..distributed(spp, 1, 7)
+        }
+        .render(&scene, &geo);
+        assert_eq!(stratified.stats.drawn.light, independent.stats.drawn.light);
+        let (ei, es) = (
+            Errors::of(&independent.film, &reference),
+            Errors::of(&stratified.film, &reference),
+        );
+        let n = es.signed.len() as f64;
+        let bias = es.signed.iter().sum::<f64>() / n;
+        let se = (es.signed.iter().map(|e| e * e).sum::<f64>() / n / n).sqrt();
+        let ratio = (ei.mse() / es.mse()).sqrt();
+        eprintln!(
+            "{spp} spp: RMSE independent {:.3e}, stratified {:.3e} ({ratio:.2}×); bias {bias:.2e} ± {se:.2e}",
+            ei.mse().sqrt(),
+            es.mse().sqrt()
+        );
+        assert!(bias.abs() < 4.0 * se, "bias {bias} (se {se})");
+        assert!(ratio > 1.2, "stratified RMSE only {ratio}× lower");
+    }
 }

@@ -79,6 +79,7 @@ fn without_distributed_features_distributed_is_whitted_bit_for_bit() {
             let b = Distributed {
                 base: w,
                 light_samples,
+                stratified: false,
             }
             .render(&scene, &geo);
             assert_eq!(
@@ -105,6 +106,7 @@ fn gloss_without_a_mirror_or_glass_draws_nothing() {
     let b = Distributed {
         base: w,
         light_samples: 2,
+        stratified: false,
     }
     .render(&scene, &geo);
     assert_eq!(b.film, a.film);
