@@ -284,13 +284,7 @@ impl Film {
 
     #[inline]
     fn index(&self, x: u32, y: u32) -> usize {
-        assert!(
-            x < self.width && y < self.height,
-            "pixel ({x}, {y}) outside the {}×{} film",
-            self.width,
-            self.height
-        );
-        y as usize * self.width as usize + x as usize
+        crate::image::pixel_index(self.width, self.height, x, y, "film")
     }
 
     /// Adds one radiance sample to pixel (x, y).

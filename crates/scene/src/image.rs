@@ -127,13 +127,7 @@ impl Image {
 
     #[inline]
     fn index(&self, x: u32, y: u32) -> usize {
-        assert!(
-            x < self.width && y < self.height,
-            "pixel ({x}, {y}) outside the {}×{} image",
-            self.width,
-            self.height
-        );
-        y as usize * self.width as usize + x as usize
+        pixel_index(self.width, self.height, x, y, "image")
     }
 
     /// Pixel (x, y).
@@ -194,6 +188,20 @@ impl Image {
         let sum: DVec3 = self.pixels.iter().map(|p| p.as_dvec3()).sum();
         (sum / self.pixels.len() as f64).as_vec3()
     }
+}
+
+/// The row-major index of pixel (x, y) of a `width` × `height` raster (`what` names it in the
+/// panic message).
+///
+/// # Panics
+/// If (x, y) lies outside the raster.
+#[inline]
+pub(crate) fn pixel_index(width: u32, height: u32, x: u32, y: u32, what: &str) -> usize {
+    assert!(
+        x < width && y < height,
+        "pixel ({x}, {y}) outside the {width}×{height} {what}"
+    );
+    y as usize * width as usize + x as usize
 }
 
 #[cfg(test)]
