@@ -47,3 +47,77 @@ fn item_buffer_names_the_primary_hit_of_the_tracer() {
     // The bound: at least 99.9 % of the pixels.
     assert!(fraction >= 0.999, "only {agree} of {total} pixels agree");
 }
+
+/// Phong-shaded raster against Whitted with max depth 0 on a scene without occlusion (two
+/// tilted quads side by side under a point light, no shadows possible): per pixel, where both
+/// see the same primitive, the radiances agree within 1 %. The raster interpolates the world
+/// position from vertices snapped to 1/256 pixel, so its shading point lies up to ~1/256 pixel
+/// off the ray's hit; the local model's relative change over that is ≲ 10⁻³ here (the raster
+/// crate's closed-form test measured 1.1·10⁻³), and 1 % leaves room for the tilt.
+#[test]
+fn phong_raster_matches_whitted_direct_light() {
+    use strahl::glam::Vec3;
+    use strahl::scene::{Camera, Light, Material, Mesh, ObjectDesc, Scene};
+    let quad = |x0: f32| {
+        Mesh::new(
+            vec![
+                Vec3::new(x0, 0.0, 0.0),
+                Vec3::new(x0 + 1.0, 0.2, 0.0),
+                Vec3::new(x0 + 1.0, 0.2, 2.0),
+                Vec3::new(x0, 0.0, 2.0),
+            ],
+            vec![[0, 2, 1], [0, 3, 2]],
+        )
+    };
+    let scene = Scene::builder()
+        .camera(Camera::new(
+            Vec3::new(0.1, 2.0, -2.0),
+            Vec3::new(0.0, 0.0, 1.0),
+            Vec3::Y,
+            50.0,
+            [96, 64],
+        ))
+        .material(
+            "a",
+            Material::diffuse(Vec3::new(0.7, 0.5, 0.3)).with_specular(Vec3::splat(0.2), 20.0),
+        )
+        .object(ObjectDesc::mesh("left", quad(-1.05), "a"))
+        .object(ObjectDesc::mesh("right", quad(0.05), "a"))
+        .light(Light::point(Vec3::new(0.3, 1.5, 0.5), Vec3::splat(4.0)))
+        .build()
+        .unwrap();
+    let geometry = strahl::geometry_of(&scene);
+    let raster = Pipeline {
+        shading: Shading::Phong,
+        ..Pipeline::default()
+    }
+    .render(&scene)
+    .unwrap();
+    let whitted = strahl::trace::Whitted {
+        max_depth: 0,
+        ..Default::default()
+    };
+    let camera = *scene.camera();
+    let (mut compared, mut worst) = (0u32, 0.0f32);
+    for y in 0..camera.height() {
+        for x in 0..camera.width() {
+            let film = Vec2::new(x as f32 + 0.5, y as f32 + 0.5);
+            let ray = camera.ray(film, Vec2::splat(0.5), 0.0);
+            let traced = geometry.intersect(&ray).map(|h| h.primitive);
+            let item = raster.items.get(x, y);
+            if traced.is_none() || traced != Some(item) {
+                continue;
+            }
+            let want = whitted.radiance(&scene, &geometry, film);
+            let got = raster.image.get(x, y);
+            let rel = ((got - want).abs() / want.max(Vec3::splat(1e-6))).max_element();
+            worst = worst.max(rel);
+            compared += 1;
+        }
+    }
+    eprintln!(
+        "Phong raster vs Whitted (max depth 0): {compared} pixels, worst relative difference {worst:.2e}"
+    );
+    assert!(compared > 500, "{compared}");
+    assert!(worst < 1e-2, "worst relative difference {worst}");
+}
