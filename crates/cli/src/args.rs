@@ -41,6 +41,10 @@ pub(crate) enum Pipeline {
     /// Distributed ray tracing: Whitted's settings plus soft shadows, glossy reflection and
     /// refraction, depth of field and motion blur.
     Distributed,
+    /// The rasterizer with a z-buffer, the local model at the vertices, colours interpolated.
+    Gouraud,
+    /// The rasterizer with a z-buffer, normals interpolated, the local model per pixel.
+    Phong,
 }
 
 impl Pipeline {
@@ -49,7 +53,14 @@ impl Pipeline {
         match self {
             Self::Whitted => "whitted",
             Self::Distributed => "distributed",
+            Self::Gouraud => "gouraud",
+            Self::Phong => "phong",
         }
+    }
+
+    /// Whether this is a ray tracer (not the rasterizer).
+    pub(crate) fn is_tracer(self) -> bool {
+        matches!(self, Self::Whitted | Self::Distributed)
     }
 }
 
@@ -133,9 +144,9 @@ pub(crate) struct RenderArgs {
     /// Image height in pixels [default: the scene camera's].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
     pub(crate) height: Option<u32>,
-    /// Samples per pixel (at most 65536).
-    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_SPP)))]
-    pub(crate) spp: u32,
+    /// Samples per pixel (at most 65536) [default: 1].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_SPP)))]
+    pub(crate) spp: Option<u32>,
     /// Where the samples go in the pixel: grid, random, jitter or poisson [default: grid for
     /// 1 sample per pixel (the pixel centre), else jitter].
     #[arg(long)]
@@ -149,9 +160,9 @@ pub(crate) struct RenderArgs {
     /// The deepest subdivision, 0 to 8 [default: 3].
     #[arg(long, requires = "adaptive", value_parser = clap::value_parser!(u32).range(..=i64::from(MAX_ADAPTIVE_DEPTH)))]
     pub(crate) adaptive_depth: Option<u32>,
-    /// The deepest reflection or refraction ray, 0 (eye rays only) to 256.
-    #[arg(long, default_value_t = 5, value_parser = clap::value_parser!(u32).range(..=i64::from(MAX_DEPTH)))]
-    pub(crate) max_depth: u32,
+    /// The deepest reflection or refraction ray, 0 (eye rays only) to 256 [default: 5].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(..=i64::from(MAX_DEPTH)))]
+    pub(crate) max_depth: Option<u32>,
     /// Adaptive depth control: skip reflection/refraction rays of smaller weight [default: 1/255].
     #[arg(long, value_parser = non_negative)]
     pub(crate) min_weight: Option<f32>,
@@ -194,6 +205,40 @@ pub(crate) struct RenderArgs {
     /// Where the ray tree goes as JSON; its OBJ lines go next to it (same name, .obj).
     #[arg(long, value_name = "FILE.json", default_value = "out/ray-tree.json")]
     pub(crate) ray_tree_out: PathBuf,
+}
+
+impl RenderArgs {
+    /// `--spp`, or its default.
+    pub(crate) fn spp(&self) -> u32 {
+        self.spp.unwrap_or(1)
+    }
+
+    /// `--max-depth`, or its default.
+    pub(crate) fn max_depth(&self) -> u32 {
+        self.max_depth.unwrap_or(5)
+    }
+
+    /// The ray tracers' flags that were given, by name (not for the rasterizer).
+    pub(crate) fn tracer_flags(&self) -> Vec<&'static str> {
+        [
+            ("--spp", self.spp.is_some()),
+            ("--pattern", self.pattern.is_some()),
+            ("--adaptive", self.adaptive),
+            ("--adaptive-threshold", self.adaptive_threshold.is_some()),
+            ("--adaptive-depth", self.adaptive_depth.is_some()),
+            ("--max-depth", self.max_depth.is_some()),
+            ("--min-weight", self.min_weight.is_some()),
+            ("--fresnel", self.fresnel),
+            ("--ray-tree", self.ray_tree.is_some()),
+            ("--light-samples", self.light_samples.is_some()),
+            ("--aperture-radius", self.aperture_radius.is_some()),
+            ("--focus-distance", self.focus_distance.is_some()),
+            ("--shutter", self.shutter.is_some()),
+        ]
+        .into_iter()
+        .filter_map(|(n, on)| on.then_some(n))
+        .collect()
+    }
 }
 
 /// `strahl info`.

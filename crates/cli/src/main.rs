@@ -1,7 +1,7 @@
 //! The `strahl` command-line renderer.
 //!
 //! ```text
-//! strahl render [SCENE] [--pipeline whitted|distributed] [--width W] [--height H] [--spp N]
+//! strahl render [SCENE] [--pipeline whitted|distributed|gouraud|phong] [--width W] [--height H] [--spp N]
 //!               [--pattern grid|random|jitter|poisson] [--adaptive] [--max-depth D]
 //!               [--min-weight W] [--fresnel] [--seed S] [--threads T] [--exposure E]
 //!               [--out FILE.png|FILE.exr] [--stats FILE.json] [--ray-tree X,Y]
@@ -13,7 +13,8 @@
 //! SCENE is a TOML, OBJ or glTF file; without it, the built-in Cornell box. Every error is one
 //! line on stderr, `strahl: <message>`, and exit status 1; usage errors (clap's message, on
 //! one line) exit with status 2.
-//! The distributed-only flags with `--pipeline whitted` are such an error.
+//! The distributed-only flags with `--pipeline whitted` are such an error, and so are the ray
+//! tracers' flags with the rasterizer's pipelines (`gouraud`, `phong`).
 
 mod args;
 mod info;

@@ -7,8 +7,9 @@ use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
 use strahl::io::image::{PngOptions, write_exr, write_png};
+use strahl::raster::{Pipeline as Raster, Shading, Stats};
 use strahl::sampling::Pattern;
-use strahl::scene::Scene;
+use strahl::scene::{Image, Scene};
 use strahl::trace::{
     Adaptive, Cancelled, Control, Distributed, Progress, RayTree, Render, Whitted,
 };
@@ -42,7 +43,7 @@ impl Format {
 
 /// The pattern of `--pattern`, or its default: the pixel centre for one sample, else jittered.
 fn pattern(a: &RenderArgs) -> Pattern {
-    a.pattern.unwrap_or(if a.spp == 1 {
+    a.pattern.unwrap_or(if a.spp() == 1 {
         Pattern::Grid
     } else {
         Pattern::Jittered
@@ -60,9 +61,9 @@ fn whitted(a: &RenderArgs) -> Whitted {
         }
     });
     Whitted {
-        max_depth: a.max_depth,
+        max_depth: a.max_depth(),
         min_weight: a.min_weight.unwrap_or(d.min_weight),
-        samples_per_pixel: a.spp,
+        samples_per_pixel: a.spp(),
         pattern: pattern(a),
         adaptive,
         fresnel: a.fresnel,
@@ -79,15 +80,16 @@ enum Tracer {
 }
 
 impl Tracer {
-    /// The tracer the arguments describe.
+    /// The tracer the arguments describe (Whitted for the rasterizer's pipelines, which
+    /// `run` hands to [`raster`] before).
     fn of(a: &RenderArgs) -> Self {
         match a.pipeline {
-            Pipeline::Whitted => Self::Whitted(whitted(a)),
             Pipeline::Distributed => Self::Distributed(Distributed {
                 base: whitted(a),
                 light_samples: a.light_samples.unwrap_or(1),
                 stratified: true,
             }),
+            Pipeline::Whitted | Pipeline::Gouraud | Pipeline::Phong => Self::Whitted(whitted(a)),
         }
     }
 
@@ -311,9 +313,100 @@ fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Tracer, a: &Rend
     }
 }
 
+/// Writes `image` to `--out` in `format`, creating its folder.
+fn write_image(a: &RenderArgs, format: Format, image: &Image) -> Result<(), Failure> {
+    create_parent(&a.out)?;
+    match format {
+        Format::Png => write_png(
+            &a.out,
+            image,
+            &PngOptions {
+                exposure: a.exposure,
+                ..PngOptions::default()
+            },
+        )?,
+        Format::Exr => write_exr(&a.out, image)?,
+    }
+    Ok(())
+}
+
+/// The rasterizer's statistics as JSON: the settings, the time, the counts per stage.
+fn raster_stats_json(a: &RenderArgs, scene: &Scene, name: &str, s: &Stats, wall: f64) -> String {
+    let counts = [
+        ("objects_rejected", s.objects_rejected),
+        ("objects_accepted", s.objects_accepted),
+        ("triangles", s.triangles),
+        ("triangles_culled", s.triangles_culled),
+        ("triangles_clipped", s.triangles_clipped),
+        ("triangles_rejected", s.triangles_rejected),
+        ("triangles_created", s.triangles_created),
+        ("fragments", s.fragments),
+        ("fragments_shaded", s.fragments_shaded),
+        ("depth_failures", s.depth_failures),
+    ]
+    .map(|(k, v)| format!("\"{k}\": {v}"))
+    .join(", ");
+    format!(
+        "{{\"pipeline\": \"{}\", \"scene\": {}, \"width\": {}, \"height\": {}, \
+         \"wall_seconds\": {wall}, {counts}}}\n",
+        a.pipeline.name(),
+        json_str(name),
+        scene.camera().width(),
+        scene.camera().height(),
+    )
+}
+
+/// `strahl render --pipeline gouraud|phong`: the rasterizer.
+fn raster(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
+    let given = a.tracer_flags();
+    if !given.is_empty() {
+        return Err(Failure(format!(
+            "{} need a ray tracer (--pipeline whitted or distributed), not --pipeline {}",
+            given.join(", "),
+            a.pipeline.name()
+        )));
+    }
+    let format = Format::of(&a.out)?;
+    let (scene, name) = load_scene(a.scene.as_deref())?;
+    let scene = resized(scene, a)?;
+    let (width, height) = (scene.camera().width(), scene.camera().height());
+    let shading = if a.pipeline == Pipeline::Phong {
+        Shading::Phong
+    } else {
+        Shading::Gouraud
+    };
+    let pipeline = Raster {
+        shading,
+        ..Raster::default()
+    };
+    let t = Instant::now();
+    let render = pipeline.render(&scene)?;
+    let wall = t.elapsed().as_secs_f64();
+    write_image(a, format, &render.image)?;
+    if let Some(path) = &a.stats {
+        write_text(
+            path,
+            &raster_stats_json(a, &scene, &name, &render.stats, wall),
+        )?;
+    }
+    eprintln!(
+        "wrote {} ({width}×{height}, {}): render {wall:.2} s, {} triangles, {} fragments \
+         shaded, total {:.2} s",
+        a.out.display(),
+        a.pipeline.name(),
+        render.stats.triangles,
+        render.stats.fragments_shaded,
+        start.elapsed().as_secs_f64(),
+    );
+    Ok(())
+}
+
 /// `strahl render`.
 pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
     let start = Instant::now();
+    if !a.pipeline.is_tracer() {
+        return raster(a, start);
+    }
     let given = distributed_flags(a);
     if a.pipeline == Pipeline::Whitted && !given.is_empty() {
         return Err(Failure(format!(
@@ -373,18 +466,7 @@ pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
     };
 
     let image = out.render.film.to_image();
-    create_parent(&a.out)?;
-    match format {
-        Format::Png => write_png(
-            &a.out,
-            &image,
-            &PngOptions {
-                exposure: a.exposure,
-                ..PngOptions::default()
-            },
-        )?,
-        Format::Exr => write_exr(&a.out, &image)?,
-    }
+    write_image(a, format, &image)?;
     if let Some(path) = &a.stats {
         write_text(path, &stats_json(&out, &scene, &name, &tracer, a))?;
     }

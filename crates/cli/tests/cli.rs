@@ -453,3 +453,81 @@ fn info_describes_the_default_scene() {
     assert!(out.contains("objects: 8, primitives: 38"), "{out}");
     assert!(out.contains("lights: 0 point, 1 area (light)"), "{out}");
 }
+
+#[test]
+fn raster_pipelines_write_a_png_and_stats() {
+    let d = dir("raster");
+    for name in ["gouraud", "phong"] {
+        let png = format!("{name}.png");
+        let stats = format!("{name}.json");
+        let args = [
+            "render",
+            "--pipeline",
+            name,
+            "--width",
+            "16",
+            "--height",
+            "16",
+            "--out",
+            &png,
+            "--stats",
+            &stats,
+        ];
+        let o = ok(&d, &args);
+        let bytes = std::fs::read(d.join(&png)).unwrap();
+        assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n");
+        assert_eq!(u32::from_be_bytes(bytes[16..20].try_into().unwrap()), 16);
+        assert_eq!(u32::from_be_bytes(bytes[20..24].try_into().unwrap()), 16);
+        let err = stderr(&o);
+        assert!(
+            err.starts_with(&format!("wrote {png} (16×16, {name}")),
+            "{err}"
+        );
+        let j = json(&d.join(&stats));
+        assert_eq!(j["pipeline"], name);
+        assert_eq!(j["width"].as_u64(), Some(16));
+        assert_eq!(j["height"].as_u64(), Some(16));
+        assert!(j["wall_seconds"].as_f64().unwrap() >= 0.0);
+        assert!(j["triangles"].as_u64().unwrap() > 0);
+        let shaded = j["fragments_shaded"].as_u64().unwrap();
+        assert!(shaded > 0 && shaded <= j["fragments"].as_u64().unwrap());
+        for key in [
+            "objects_rejected",
+            "objects_accepted",
+            "triangles_culled",
+            "triangles_clipped",
+            "triangles_rejected",
+            "triangles_created",
+            "depth_failures",
+        ] {
+            assert!(j[key].as_u64().is_some(), "{key}: {j}");
+        }
+    }
+}
+
+#[test]
+fn tracer_flags_with_the_rasterizer_are_one_line_errors() {
+    let d = dir("raster-bad");
+    let phong = [
+        "render",
+        "--pipeline",
+        "phong",
+        "--width",
+        "4",
+        "--height",
+        "4",
+    ];
+    for extra in [
+        &["--spp", "4"][..],
+        &["--max-depth", "5"],
+        &["--fresnel"],
+        &["--pattern", "jitter"],
+        &["--ray-tree", "0,0"],
+        &["--light-samples", "2"],
+    ] {
+        let err = one_line_error(&strahl(&d, &[&phong[..], extra].concat()));
+        assert!(err.contains(extra[0]), "{err}");
+        assert!(err.contains("--pipeline phong"), "{err}");
+    }
+    assert!(!d.join("out").exists(), "nothing is written for bad flags");
+}
