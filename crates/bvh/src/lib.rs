@@ -17,6 +17,7 @@
 //! `strahl-geometry`. obvhs types never appear in this crate's API.
 
 mod auto;
+mod build;
 mod bvh;
 mod counter;
 mod light_buffer;
