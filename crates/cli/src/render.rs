@@ -158,18 +158,6 @@ fn refocused(scene: Scene, a: &RenderArgs) -> Result<Scene, Failure> {
         .map_err(|e| Failure(format!("the camera flags: {e}")))
 }
 
-/// The scene seen through a pinhole at the lens centre of its camera (the same rays through
-/// the plane of focus as the lens centre's).
-fn pinhole(scene: &Scene) -> Scene {
-    let cam = *scene.camera();
-    let pin = cam.with_thin_lens(0.0, cam.focus_distance);
-    // Dropping the aperture keeps a valid camera valid.
-    scene
-        .clone()
-        .with_camera(pin)
-        .unwrap_or_else(|_| scene.clone())
-}
-
 /// The scene with `--width` and `--height` applied.
 fn resized(scene: Scene, a: &RenderArgs) -> Result<Scene, Failure> {
     let cam = *scene.camera();
@@ -241,16 +229,10 @@ fn trace(scene: &Scene, tracer: &Tracer, a: &RenderArgs) -> Result<Output, Failu
     if let Some(bar) = &bar {
         bar.finish_and_clear();
     }
-    // Whitted's ray tree through the lens centre: a pinhole (`Whitted` passes the lens sample
-    // (0, 0), a point on the rim, to a thin-lens camera).
-    let tree = a.ray_tree.map(|p| {
-        let w = tracer.base();
-        if scene.camera().is_thin_lens() {
-            w.ray_tree(&pinhole(scene), &geometry, p.x, p.y).0
-        } else {
-            w.ray_tree(scene, &geometry, p.x, p.y).0
-        }
-    });
+    // Whitted's ray tree, through the lens centre of a thin-lens camera.
+    let tree = a
+        .ray_tree
+        .map(|p| tracer.base().ray_tree(scene, &geometry, p.x, p.y).0);
     Ok(Output {
         render,
         tree,
@@ -450,12 +432,6 @@ pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
         );
     }
     let tracer = Tracer::of(a);
-    // Whitted ignores the lens: render through its centre, not through the rim point that
-    // `Whitted` would take for a thin-lens camera.
-    let scene = match tracer {
-        Tracer::Whitted(_) if f.aperture => pinhole(&scene),
-        _ => scene,
-    };
     let out = match a.threads {
         None => trace(&scene, &tracer, a)?,
         Some(t) => rayon::ThreadPoolBuilder::new()
