@@ -23,7 +23,15 @@
 //! | [`square_to_triangle`] | p(x) = 1 / A (area) |
 //! | [`square_to_parallelogram`] | p(x) = 1 / ‖e₀ × e₁‖ (area) |
 //! | [`sample_sphere_solid_angle`] | p(ω) = 1 / (2π(1 − cos θmax)), sin θmax = r/‖c − p‖ |
+//! | [`SphericalTriangle::sample`] | p(ω) = 1/Ω over the triangle's solid angle Ω (Arvo 1995) |
+//! | [`SphericalRectangle::sample`] | p(ω) = 1/Ω over the rectangle's solid angle (Ureña et al. 2013) |
+//! | [`square_to_bilinear`] | p(u) = 4 · bilinear(w, u) / Σw on [0, 1]² (composed before another warp) |
+//!
+//! A warp composed after [`square_to_bilinear`] has the product density: for the spherical
+//! maps, p(ω) = bilinear_pdf(u)/Ω with u = `invert(ω)`. Renderers choose the corner weights
+//! as the receiver's cosine toward the corners (pbrt-v4's warp product sampling).
 
+pub mod bilinear;
 pub mod cone;
 pub mod disk;
 pub mod hemisphere;
@@ -31,8 +39,11 @@ pub mod parallelogram;
 pub mod phong;
 pub mod sphere;
 pub mod sphere_solid_angle;
+pub mod spherical_rectangle;
+pub mod spherical_triangle;
 pub mod triangle;
 
+pub use bilinear::{bilinear_inverse, bilinear_pdf, square_to_bilinear};
 pub use cone::{square_to_uniform_cone, uniform_cone_pdf, uniform_cone_pdf_at};
 pub use disk::{disk_pdf, square_to_disk_concentric};
 pub use hemisphere::{
@@ -43,6 +54,8 @@ pub use parallelogram::{parallelogram_pdf, square_to_parallelogram};
 pub use phong::{phong_lobe_pdf, square_to_phong_lobe};
 pub use sphere::{square_to_uniform_sphere, uniform_sphere_pdf};
 pub use sphere_solid_angle::{sample_sphere_solid_angle, sphere_solid_angle_pdf};
+pub use spherical_rectangle::SphericalRectangle;
+pub use spherical_triangle::{SphericalTriangle, triangle_solid_angle};
 pub use triangle::{square_to_triangle, triangle_pdf};
 
 use glam::Vec3;
