@@ -46,6 +46,7 @@ fn distributed(spp: u32, light_samples: u32, seed: u64) -> Distributed {
         },
         light_samples,
         stratified: true,
+        ..Distributed::default()
     }
 }
 
@@ -70,6 +71,7 @@ fn overhead() {
         base: w,
         light_samples: 1,
         stratified: true,
+        ..Distributed::default()
     };
     // Warm up, and check that the two agree.
     let (a, b) = (w.render(&scene, &geometry), d.render(&scene, &geometry));

@@ -303,6 +303,7 @@ fn mitsuba() {
                 },
                 light_samples: 2,
                 stratified: true,
+                ..Distributed::default()
             },
         };
         let (mut times, mut image) = (Vec::new(), None);

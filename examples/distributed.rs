@@ -61,6 +61,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         },
         light_samples: 4,
         stratified: true,
+        ..Distributed::default()
     };
     let render = tracer.render(&scene, &strahl::geometry_of(&scene));
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {

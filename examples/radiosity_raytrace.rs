@@ -48,6 +48,7 @@ fn main() -> Result<(), Box<dyn Error>> {
             },
             light_samples: 2,
             stratified: true,
+            ..Distributed::default()
         },
     };
     let result = pipeline.render(&scene)?;

@@ -27,6 +27,7 @@ fn tracer(spp: u32) -> Distributed {
         },
         light_samples: 4,
         stratified: true,
+        ..Distributed::default()
     }
 }
 

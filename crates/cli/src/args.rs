@@ -56,6 +56,39 @@ pub(crate) enum Pipeline {
     RadiosityTrace,
 }
 
+/// `--direct`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub(crate) enum DirectArg {
+    /// Shadow rays toward points sampled on the lights.
+    Light,
+    /// Directions sampled from the BRDF that find the lights.
+    Brdf,
+    /// Both, by multiple importance sampling (power heuristic), where a Phong lobe is.
+    Mis,
+}
+
+/// `--light-selection`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub(crate) enum SelectionArg {
+    /// Every area light gets the light samples.
+    All,
+    /// One light per sample, in proportion to its power.
+    Power,
+    /// One light per sample, through the light tree.
+    Tree,
+}
+
+/// `--emitter-sampling`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub(crate) enum EmitterSamplingArg {
+    /// Uniform in area.
+    Area,
+    /// Uniform in solid angle.
+    SolidAngle,
+    /// In solid angle, warped by the receiver's cosine.
+    Projected,
+}
+
 /// `--form-factors`.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub(crate) enum FormFactorArg {
@@ -202,9 +235,20 @@ pub(crate) struct RenderArgs {
     /// Split transmission by the Fresnel reflectance.
     #[arg(long)]
     pub(crate) fresnel: bool,
-    /// Distributed: shadow rays per shading point and area light, 1 to 4096 [default: 1].
+    /// Distributed: light samples per shading point (each to one area light; to every one
+    /// with --light-selection all), 1 to 4096 [default: 1].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_LIGHT_SAMPLES)))]
     pub(crate) light_samples: Option<u32>,
+    /// Distributed: the direct light of area lights by light samples, BRDF samples, or both
+    /// combined by multiple importance sampling [default: mis].
+    #[arg(long, value_enum)]
+    pub(crate) direct: Option<DirectArg>,
+    /// Distributed: which area light a light sample goes to [default: tree].
+    #[arg(long, value_enum)]
+    pub(crate) light_selection: Option<SelectionArg>,
+    /// Distributed: how a point on the chosen area light is drawn [default: projected].
+    #[arg(long, value_enum)]
+    pub(crate) emitter_sampling: Option<EmitterSamplingArg>,
     /// Distributed: the camera's thin-lens aperture radius in scene units, 0 a pinhole
     /// [default: the scene camera's].
     #[arg(long, value_parser = non_negative)]
@@ -322,6 +366,9 @@ impl RenderArgs {
             ("--fresnel", self.fresnel),
             ("--ray-tree", self.ray_tree.is_some()),
             ("--light-samples", self.light_samples.is_some()),
+            ("--direct", self.direct.is_some()),
+            ("--light-selection", self.light_selection.is_some()),
+            ("--emitter-sampling", self.emitter_sampling.is_some()),
             ("--aperture-radius", self.aperture_radius.is_some()),
             ("--focus-distance", self.focus_distance.is_some()),
             ("--shutter", self.shutter.is_some()),

@@ -68,7 +68,7 @@ fn tracer(spp: u32) -> Distributed {
             ..Whitted::default()
         },
         light_samples: 2,
-        stratified: true,
+        ..Distributed::default()
     }
 }
 

@@ -235,6 +235,7 @@ pub(crate) fn run_trace(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
             base,
             light_samples: a.light_samples.unwrap_or(2),
             stratified: true,
+            direct: crate::render::direct(a),
         },
     };
     let result = combined.render(&scene)?;

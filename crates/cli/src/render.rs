@@ -11,10 +11,11 @@ use strahl::raster::{Pipeline as Raster, Shading, Stats};
 use strahl::sampling::{Pattern, PixelPattern};
 use strahl::scene::{Image, Scene};
 use strahl::trace::{
-    Adaptive, Cancelled, Control, Distributed, Progress, RayTree, Render, Whitted,
+    Adaptive, Cancelled, Control, DirectLight, Distributed, EmitterSampling, LightSelection,
+    Progress, RayTree, Render, Strategy, Whitted,
 };
 
-use crate::args::{Pipeline, RenderArgs};
+use crate::args::{DirectArg, EmitterSamplingArg, Pipeline, RenderArgs, SelectionArg};
 use crate::{Failure, create_parent, load_scene, write_text};
 
 /// The image formats `--out` may name.
@@ -72,6 +73,38 @@ pub(crate) fn whitted(a: &RenderArgs) -> Whitted {
     }
 }
 
+/// The distributed tracer's direct-light settings from `--direct`, `--light-selection` and
+/// `--emitter-sampling` (each not given: the library's default).
+pub(crate) fn direct(a: &RenderArgs) -> DirectLight {
+    let d = DirectLight::default();
+    DirectLight {
+        strategy: a.direct.map_or(d.strategy, |s| match s {
+            DirectArg::Light => Strategy::Light,
+            DirectArg::Brdf => Strategy::Brdf,
+            DirectArg::Mis => Strategy::Mis,
+        }),
+        selection: a.light_selection.map_or(d.selection, |s| match s {
+            SelectionArg::All => LightSelection::All,
+            SelectionArg::Power => LightSelection::Power,
+            SelectionArg::Tree => LightSelection::Tree,
+        }),
+        sampling: a.emitter_sampling.map_or(d.sampling, |s| match s {
+            EmitterSamplingArg::Area => EmitterSampling::Area,
+            EmitterSamplingArg::SolidAngle => EmitterSampling::SolidAngle,
+            EmitterSamplingArg::Projected => EmitterSampling::Projected,
+        }),
+    }
+}
+
+/// The settings of `direct` as a JSON object.
+pub(crate) fn direct_json(d: &DirectLight) -> String {
+    format!(
+        "{{\"strategy\": \"{:?}\", \"selection\": \"{:?}\", \"sampling\": \"{:?}\"}}",
+        d.strategy, d.selection, d.sampling
+    )
+    .to_lowercase()
+}
+
 /// The renderer `--pipeline` names, configured by the other flags.
 #[derive(Clone, Copy, Debug)]
 enum Tracer {
@@ -88,6 +121,7 @@ impl Tracer {
                 base: whitted(a),
                 light_samples: a.light_samples.unwrap_or(1),
                 stratified: true,
+                direct: direct(a),
             }),
             Pipeline::Whitted
             | Pipeline::Gouraud
@@ -105,11 +139,19 @@ impl Tracer {
         }
     }
 
-    /// Shadow rays per shading point and area light, for the distributed tracer.
+    /// Light samples per shading point, for the distributed tracer.
     fn light_samples(&self) -> Option<u32> {
         match self {
             Self::Whitted(_) => None,
             Self::Distributed(d) => Some(d.light_samples),
+        }
+    }
+
+    /// The direct-light settings, for the distributed tracer.
+    fn direct(&self) -> Option<DirectLight> {
+        match self {
+            Self::Whitted(_) => None,
+            Self::Distributed(d) => Some(d.direct),
         }
     }
 
@@ -130,6 +172,9 @@ impl Tracer {
 fn distributed_flags(a: &RenderArgs) -> Vec<&'static str> {
     [
         ("--light-samples", a.light_samples.is_some()),
+        ("--direct", a.direct.is_some()),
+        ("--light-selection", a.light_selection.is_some()),
+        ("--emitter-sampling", a.emitter_sampling.is_some()),
         ("--aperture-radius", a.aperture_radius.is_some()),
         ("--focus-distance", a.focus_distance.is_some()),
         ("--shutter", a.shutter.is_some()),
@@ -261,6 +306,7 @@ pub(crate) fn json_str(s: &str) -> String {
 
 /// `RenderStats::to_json` with the settings in front, all at the top level.
 fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Tracer, a: &RenderArgs) -> String {
+    let direct = tracer.direct().map_or("null".into(), |d| direct_json(&d));
     let (tracer, light_samples) = (tracer.base(), tracer.light_samples());
     let cam = scene.camera();
     let adaptive = tracer.adaptive.map_or("null".into(), |ad| {
@@ -273,7 +319,7 @@ fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Tracer, a: &Rend
         "{{\"pipeline\": \"{}\", \"scene\": {}, \"width\": {}, \"height\": {}, \"spp\": {}, \
          \"pattern\": \"{}\", \"adaptive\": {adaptive}, \"max_depth\": {}, \"min_weight\": {}, \
          \"fresnel\": {}, \"seed\": {}, \"threads\": {}, \"light_samples\": {}, \
-         \"aperture_radius\": {}, \"focus_distance\": {}, \"shutter\": [{}, {}], ",
+         \"direct\": {direct}, \"aperture_radius\": {}, \"focus_distance\": {}, \"shutter\": [{}, {}], ",
         a.pipeline.name(),
         json_str(name),
         scene.camera().width(),

@@ -344,6 +344,7 @@ fn distributed_exr_is_the_library_render() {
         },
         light_samples: 4,
         stratified: true,
+        ..Distributed::default()
     };
     let render = tracer.render(&scene, &strahl::geometry_of(&scene));
     assert_eq!(image, render.film.to_image());

@@ -19,8 +19,11 @@
 
 mod ambient;
 mod distributed;
+mod light;
 pub mod optics;
+mod recursion;
 mod render;
+mod sampler;
 mod stats;
 mod tree;
 mod view;
@@ -28,7 +31,8 @@ mod whitted;
 
 pub use ambient::Ambient;
 pub use distributed::Distributed;
+pub use light::{DirectLight, EmitterSampling, LightSelection, Strategy};
 pub use render::{Cancelled, Control, Progress, Render};
-pub use stats::{RayCounts, RenderStats, SampleCounts, StopCounts};
+pub use stats::{LightMethods, RayCounts, RenderStats, SampleCounts, StopCounts};
 pub use tree::{RayKind, RayNode, RayTree, Stop};
 pub use whitted::{Adaptive, Whitted};

@@ -10,11 +10,12 @@ use strahl_geometry::{Intersect, Ray};
 use strahl_sampling::PixelPattern;
 use strahl_scene::{Film, FilmTile, Scene, TileRect};
 
-use crate::distributed::Dist;
+use crate::recursion::Trace;
+use crate::sampler::Dist;
 use crate::stats::RenderStats;
 use crate::tree::{RayKind, RayTree};
-use crate::view::View;
-use crate::whitted::{Adaptive, Trace, Whitted};
+use crate::view::{DistSettings, View};
+use crate::whitted::{Adaptive, Whitted};
 
 /// How far a render has come: tiles done out of all.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -107,17 +108,17 @@ impl Whitted {
         self.render_frame(scene, geometry, control, None, Some(ambient))
     }
 
-    /// The image loop of both tracers: `light_samples` is `Some` for the distributed one.
+    /// The image loop of both tracers: `dist` is `Some` for the distributed one.
     pub(crate) fn render_frame(
         &self,
         scene: &Scene,
         geometry: &dyn Intersect,
         control: &Control<'_>,
-        light_samples: Option<(u32, u32)>,
+        dist: Option<DistSettings>,
         ambient: Option<&dyn crate::Ambient>,
     ) -> Result<Render, Cancelled> {
         let start = Instant::now();
-        let mut view = View::new(scene, geometry, light_samples);
+        let mut view = View::new(scene, geometry, dist);
         view.ambient = ambient;
         let cam = scene.camera();
         let mut film = Film::new(cam.width(), cam.height());
@@ -208,8 +209,8 @@ impl Whitted {
     ) -> Vec3 {
         let camera = view.scene.camera();
         let mut dist = view
-            .light_samples
-            .map(|(k, spp)| Dist::new(pixel, index, self.seed, k, spp));
+            .dist
+            .map(|d| Dist::new(pixel, index, self.seed, d.light_samples, d.spp));
         // The lens centre (the concentric map sends (½, ½) to the disk centre) unless sampled.
         let (mut lens, mut time) = (Vec2::splat(0.5), 0.0);
         if let Some(d) = dist.as_mut() {

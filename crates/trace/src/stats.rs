@@ -27,6 +27,32 @@ pub struct StopCounts {
     pub min_weight: u64,
 }
 
+/// How the points on area lights were drawn (see
+/// [`EmitterSampling`](crate::EmitterSampling)).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct LightMethods {
+    /// Uniform in a spherical triangle's solid angle (Arvo), possibly cosine-warped.
+    pub spherical_triangle: u64,
+    /// Uniform in a spherical rectangle's solid angle (Ureña et al.), possibly cosine-warped.
+    pub spherical_rectangle: u64,
+    /// Uniform in the cone of directions toward a sphere.
+    pub sphere_cone: u64,
+    /// Uniform in area (by choice, or where the solid angle is too small for the f32 maps).
+    pub area: u64,
+    /// From the receiver's cosine lobe (where the light fills nearly the whole hemisphere).
+    pub cosine: u64,
+}
+
+impl AddAssign for LightMethods {
+    fn add_assign(&mut self, o: Self) {
+        self.spherical_triangle += o.spherical_triangle;
+        self.spherical_rectangle += o.spherical_rectangle;
+        self.sphere_cone += o.sphere_cone;
+        self.area += o.area;
+        self.cosine += o.cosine;
+    }
+}
+
 /// Random samples drawn by the distributed tracer, by dimension kind.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct SampleCounts {
@@ -34,10 +60,37 @@ pub struct SampleCounts {
     pub lens: u64,
     /// Instants in the shutter interval (only with motion and an open shutter).
     pub time: u64,
-    /// Points on area lights (one per shadow ray to an area light).
+    /// Light samples for area lights: per shading point, `light_samples` (per emitter that
+    /// can light it, with [`LightSelection::All`](crate::LightSelection::All)).
     pub light: u64,
+    /// Light samples for which no emitter could light the point (nothing drawn).
+    pub no_light: u64,
+    /// How the light samples' points were drawn.
+    pub light_methods: LightMethods,
+    /// Directions drawn from the BRDF for direct light (multiple importance sampling, or
+    /// BRDF sampling alone).
+    pub brdf: u64,
+    /// Light or BRDF samples that contributed with a multiple importance sampling weight
+    /// strictly between 0 and 1.
+    pub mis_weighted: u64,
+    /// Samples dropped because their value was not finite (a guard; 0 in every test).
+    pub dropped: u64,
     /// Directions in glossy lobes.
     pub gloss: u64,
+}
+
+impl AddAssign for SampleCounts {
+    fn add_assign(&mut self, o: Self) {
+        self.lens += o.lens;
+        self.time += o.time;
+        self.light += o.light;
+        self.no_light += o.no_light;
+        self.light_methods += o.light_methods;
+        self.brdf += o.brdf;
+        self.mis_weighted += o.mis_weighted;
+        self.dropped += o.dropped;
+        self.gloss += o.gloss;
+    }
 }
 
 /// Statistics of one render; per-thread counters merged with `+=`.
@@ -65,10 +118,7 @@ impl AddAssign for RenderStats {
         self.stops.max_depth += o.stops.max_depth;
         self.stops.min_weight += o.stops.min_weight;
         self.samples += o.samples;
-        self.drawn.lens += o.drawn.lens;
-        self.drawn.time += o.drawn.time;
-        self.drawn.light += o.drawn.light;
-        self.drawn.gloss += o.drawn.gloss;
+        self.drawn += o.drawn;
         self.wall_seconds += o.wall_seconds;
     }
 }
@@ -82,11 +132,15 @@ impl RenderStats {
 
     /// The statistics as a JSON object: `wall_seconds`, `pixel_samples`, `rays` {`primary`,
     /// `shadow`, `reflection`, `refraction`, `total`}, `stops` {`no_hit`, `max_depth`,
-    /// `min_weight`} and `samples` {`lens`, `time`, `light`, `gloss`}.
+    /// `min_weight`} and `samples` {`lens`, `time`, `light`, `no_light`, `light_methods`
+    /// {`spherical_triangle`, `spherical_rectangle`, `sphere_cone`, `area`, `cosine`},
+    /// `brdf`, `mis_weighted`, `dropped`, `gloss`}.
     #[must_use]
     pub fn to_json(&self) -> String {
+        let d = &self.drawn;
+        let m = &d.light_methods;
         format!(
-            "{{\"wall_seconds\": {}, \"pixel_samples\": {}, \"rays\": {{\"primary\": {}, \"shadow\": {}, \"reflection\": {}, \"refraction\": {}, \"total\": {}}}, \"stops\": {{\"no_hit\": {}, \"max_depth\": {}, \"min_weight\": {}}}, \"samples\": {{\"lens\": {}, \"time\": {}, \"light\": {}, \"gloss\": {}}}}}",
+            "{{\"wall_seconds\": {}, \"pixel_samples\": {}, \"rays\": {{\"primary\": {}, \"shadow\": {}, \"reflection\": {}, \"refraction\": {}, \"total\": {}}}, \"stops\": {{\"no_hit\": {}, \"max_depth\": {}, \"min_weight\": {}}}, \"samples\": {{\"lens\": {}, \"time\": {}, \"light\": {}, \"no_light\": {}, \"light_methods\": {{\"spherical_triangle\": {}, \"spherical_rectangle\": {}, \"sphere_cone\": {}, \"area\": {}, \"cosine\": {}}}, \"brdf\": {}, \"mis_weighted\": {}, \"dropped\": {}, \"gloss\": {}}}}}",
             self.wall_seconds,
             self.samples,
             self.rays.primary,
@@ -97,10 +151,19 @@ impl RenderStats {
             self.stops.no_hit,
             self.stops.max_depth,
             self.stops.min_weight,
-            self.drawn.lens,
-            self.drawn.time,
-            self.drawn.light,
-            self.drawn.gloss
+            d.lens,
+            d.time,
+            d.light,
+            d.no_light,
+            m.spherical_triangle,
+            m.spherical_rectangle,
+            m.sphere_cone,
+            m.area,
+            m.cosine,
+            d.brdf,
+            d.mis_weighted,
+            d.dropped,
+            d.gloss
         )
     }
 }

@@ -2,8 +2,20 @@
 //! materials, and the lights as points.
 
 use glam::Vec3;
-use strahl_geometry::{Intersect, Primitive, Sphere, SurfacePoint, Triangle};
+use strahl_geometry::{Intersect, Primitive, SurfacePoint};
 use strahl_scene::{Light, Material, Scene, Shape};
+
+use crate::light::{DirectLight, Lights};
+
+/// What the distributed tracer adds to a render.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct DistSettings {
+    /// Samples per shading point of each direct-light estimator.
+    pub(crate) light_samples: u32,
+    /// The samples per pixel to stratify across (0: none).
+    pub(crate) spp: u32,
+    pub(crate) direct: DirectLight,
+}
 
 /// A light as the Whitted tracer sees it: a point.
 #[derive(Clone, Debug)]
@@ -18,34 +30,7 @@ pub(crate) enum PointLight {
         radiance: Vec3,
         facets: Vec<(Vec3, f32)>,
         sphere_area: f32,
-        /// Index into [`View::emitters`].
-        emitter: usize,
     },
-}
-
-/// An emissive object as the distributed tracer samples it.
-#[derive(Clone, Debug)]
-pub(crate) struct Emitter {
-    /// Emitted radiance L_e.
-    pub(crate) radiance: Vec3,
-    /// Its displacement over the shutter interval.
-    pub(crate) motion: Vec3,
-    /// Its surface (at shutter open).
-    pub(crate) shape: EmitterShape,
-}
-
-/// The surface of an emitter, ready for sampling.
-#[derive(Clone, Debug)]
-pub(crate) enum EmitterShape {
-    /// Triangles with the cumulative distribution of their areas.
-    Mesh {
-        triangles: Vec<Triangle>,
-        cdf: Vec<f32>,
-        area: f32,
-        magnitude: f32,
-    },
-    /// An analytic sphere, sampled by the solid angle it subtends.
-    Sphere(Sphere),
 }
 
 impl PointLight {
@@ -85,12 +70,12 @@ pub(crate) struct View<'a> {
     pub(crate) primitives: Vec<Primitive>,
     pub(crate) owner: Vec<u32>,
     pub(crate) lights: Vec<PointLight>,
-    pub(crate) emitters: Vec<Emitter>,
+    /// The area lights as the distributed tracer samples them (empty for Whitted).
+    pub(crate) area: Lights,
     /// Each primitive's displacement over the shutter interval; empty if nothing moves.
     pub(crate) motion: Vec<Vec3>,
-    /// `Some((K, spp))` for the distributed tracer: K shadow rays per area light, and the
-    /// samples per pixel to stratify across (0: none).
-    pub(crate) light_samples: Option<(u32, u32)>,
+    /// The distributed tracer's settings; `None` for Whitted.
+    pub(crate) dist: Option<DistSettings>,
     /// Whether rays sample the shutter: something moves and the shutter is open over an
     /// interval.
     pub(crate) blur: bool,
@@ -103,7 +88,7 @@ impl<'a> View<'a> {
     pub(crate) fn new(
         scene: &'a Scene,
         geometry: &'a dyn Intersect,
-        light_samples: Option<(u32, u32)>,
+        dist: Option<DistSettings>,
     ) -> Self {
         let (primitives, owner, motion) = scene.primitives();
         let motion = if motion.iter().all(|m| *m == Vec3::ZERO) {
@@ -124,19 +109,11 @@ impl<'a> View<'a> {
                 },
             })
             .collect();
-        let mut emitters = Vec::new();
         for i in scene.area_lights() {
             let object = &scene.objects()[i];
             let radiance = scene.material(object.material).emission;
-            let emitter = emitters.len();
-            emitters.push(Emitter {
-                radiance,
-                motion: object.motion,
-                shape: emitter_shape(&object.shape),
-            });
             let light = match &object.shape {
                 Shape::Sphere(s) => PointLight::Area {
-                    emitter,
                     at: SurfacePoint {
                         point: s.center,
                         normal: Vec3::ZERO,
@@ -162,7 +139,6 @@ impl<'a> View<'a> {
                     }
                     let point = centroid / area.max(f32::MIN_POSITIVE);
                     PointLight::Area {
-                        emitter,
                         at: SurfacePoint {
                             point,
                             normal: normal.normalize_or_zero(),
@@ -184,9 +160,13 @@ impl<'a> View<'a> {
             primitives,
             owner,
             lights,
-            emitters,
+            area: if dist.is_some() {
+                Lights::new(scene)
+            } else {
+                Lights::default()
+            },
             motion,
-            light_samples,
+            dist,
             blur,
             ambient: None,
         }
@@ -201,39 +181,5 @@ impl<'a> View<'a> {
     /// The name of the object of primitive `p`.
     pub(crate) fn object_name(&self, p: u32) -> &str {
         &self.scene.objects()[self.owner[p as usize] as usize].name
-    }
-}
-
-/// The sampling form of an emitter's shape.
-fn emitter_shape(shape: &Shape) -> EmitterShape {
-    match shape {
-        Shape::Sphere(s) => EmitterShape::Sphere(*s),
-        Shape::Mesh(m) => {
-            let triangles: Vec<Triangle> = (0..m.len()).map(|f| m.triangle(f)).collect();
-            let mut total = 0.0f64;
-            let mut cdf: Vec<f32> = triangles
-                .iter()
-                .map(|t| {
-                    total += f64::from(t.area());
-                    total as f32
-                })
-                .collect();
-            for c in &mut cdf {
-                *c /= total as f32;
-            }
-            if let Some(last) = cdf.last_mut() {
-                *last = 1.0;
-            }
-            let magnitude = triangles
-                .iter()
-                .map(|t| Primitive::Triangle(*t).magnitude())
-                .fold(0.0f32, f32::max);
-            EmitterShape::Mesh {
-                triangles,
-                cdf,
-                area: total as f32,
-                magnitude,
-            }
-        }
     }
 }

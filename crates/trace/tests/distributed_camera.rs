@@ -25,6 +25,7 @@ fn distributed(spp: u32, seed: u64) -> Distributed {
         },
         light_samples: 1,
         stratified: false,
+        ..Distributed::default()
     }
 }
 

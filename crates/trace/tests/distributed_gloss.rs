@@ -83,6 +83,7 @@ fn glossy_mirror_reflects_the_lobe_share_of_a_cone() {
             },
             light_samples: 1,
             stratified: false,
+            ..Distributed::default()
         };
         let r = d.render(&scene, &geometry(&scene));
         let samples = 16 * u64::from(spp);
@@ -122,6 +123,7 @@ fn ideal_mirror_draws_no_lobe_directions() {
         },
         light_samples: 1,
         stratified: false,
+        ..Distributed::default()
     };
     let r = d.render(&scene, &geometry(&scene));
     assert_eq!(r.stats.drawn.gloss, 0);

@@ -31,6 +31,7 @@ fn distributed(spp: u32) -> Distributed {
         },
         light_samples: 1,
         stratified: false,
+        ..Distributed::default()
     }
 }
 

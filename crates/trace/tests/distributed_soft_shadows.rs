@@ -180,6 +180,7 @@ fn distributed(spp: u32, light_samples: u32, seed: u64) -> Distributed {
         },
         light_samples,
         stratified: false,
+        ..Distributed::default()
     }
 }
 
@@ -293,7 +294,14 @@ fn unoccluded_floor_matches_lambert_polygon_formula() {
     let scene = scene(false);
     let geo = geometry(&scene);
     let reference = reference(scene.camera(), false);
-    let r = distributed(64, 4, 7).render(&scene, &geo);
+    // Film positions drawn independently (not jittered): the film's variance of the mean
+    // assumes independent samples, which jittered positions are not (with solid-angle
+    // sampling of the light, the irradiance's variation over the pixel is a large share of
+    // the samples' spread, and jittering it away makes the true variance about half the
+    // estimate).
+    let mut tracer = distributed(64, 4, 7);
+    tracer.base.pattern = Pattern::Random;
+    let r = tracer.render(&scene, &geo);
     let e = Errors::of(&r.film, &reference);
     // Per-pixel z-scores against the exact value (with the film's variance of the mean):
     // none beyond 5 (6144 tests: the chance of one |z| > 5 under the normal law is 0.4 %),

@@ -80,6 +80,7 @@ fn without_distributed_features_distributed_is_whitted_bit_for_bit() {
                 base: w,
                 light_samples,
                 stratified: false,
+                ..Distributed::default()
             }
             .render(&scene, &geo);
             assert_eq!(
@@ -107,6 +108,7 @@ fn gloss_without_a_mirror_or_glass_draws_nothing() {
         base: w,
         light_samples: 2,
         stratified: false,
+        ..Distributed::default()
     }
     .render(&scene, &geo);
     assert_eq!(b.film, a.film);

@@ -55,7 +55,7 @@ pub use phong::{phong_lobe_pdf, square_to_phong_lobe};
 pub use sphere::{square_to_uniform_sphere, uniform_sphere_pdf};
 pub use sphere_solid_angle::{sample_sphere_solid_angle, sphere_solid_angle_pdf};
 pub use spherical_rectangle::SphericalRectangle;
-pub use spherical_triangle::{SphericalTriangle, triangle_solid_angle};
+pub use spherical_triangle::{SphericalTriangle, angle_between, triangle_solid_angle};
 pub use triangle::{square_to_triangle, triangle_pdf};
 
 use glam::Vec3;

@@ -9,7 +9,7 @@
 //! Ω = γ₀ + γ₁ + γ₂ + γ₃ − 2π
 //!
 //! (computed as the sum of two triangles' solid angles, which does not cancel when Ω is
-//! small).
+//! small; the map itself needs only γ₂ and γ₃).
 //!
 //! The map: u₀ chooses x_u so that the sub-rectangle [x₀, x_u] × [y₀, y₁] subtends u₀ Ω (a
 //! closed form in the edge-plane normals' z components b₀ and b₁ and k = 2π − γ₂ − γ₃, with
@@ -23,12 +23,14 @@
 //! would not keep. The inverse ([`SphericalRectangle::invert`]) is u₀ = Ω(x₀ … x_u)/Ω (the
 //! sub-rectangle's own solid angle) and u₁ = (h − h₀)/(h₁ − h₀).
 //!
-//! In f32 the map loses precision for small rectangles: a_u spans only [k, k + Ω], and the
-//! absolute rounding of k (≈ 10⁻⁷) becomes a position error ∝ 1/Ω: against the same map in
-//! f64, 3·10⁻³ of the rectangle's angular size at Ω = 10⁻⁴, 1.5·10⁻⁴ at 10⁻³, 4·10⁻⁵ at 10⁻²,
-//! below 10⁻⁶ from 0.1 to 5 sr and 2·10⁻⁴ at 6.27 sr (this crate's `tests/spherical.rs`).
-//! Renderers use it between [`SphericalRectangle::MIN_SOLID_ANGLE`] and
-//! [`SphericalRectangle::MAX_SOLID_ANGLE`].
+//! In f32, x_u = −z₀ c_u/√(1 − c_u²) and y_v = h d/√(1 − h²) cancel when the point is close
+//! to the rectangle's plane (c_u, h → ±1); they are evaluated in forms without cancellation
+//! (see [`SphericalRectangle::sample`]). The map still loses precision for small rectangles:
+//! a_u spans only [k, k + Ω], and the absolute rounding of k (≈ 10⁻⁷) becomes a position
+//! error ∝ 1/Ω: against the same map in f64, 3·10⁻³ of the rectangle's angular size at
+//! Ω = 10⁻⁴, 1.5·10⁻⁴ at 10⁻³, 4·10⁻⁵ at 10⁻², below 10⁻⁶ from 0.1 to 5 sr and 3·10⁻⁵ at
+//! 6.27 sr (this crate's `tests/spherical.rs`). Renderers use it between
+//! [`SphericalRectangle::MIN_SOLID_ANGLE`] and [`SphericalRectangle::MAX_SOLID_ANGLE`].
 //!
 //! Sources: C. Ureña, M. Fajardo and A. King, "An Area-Preserving Parametrization for
 //! Spherical Rectangles", Computer Graphics Forum 32(4) (EGSR 2013); pbrt-v4
@@ -66,28 +68,53 @@ pub struct SphericalRectangle {
     z0: f32,
     b0: f32,
     b1: f32,
+    /// 1 − b₀².
+    b0_perp2: f32,
     k: f32,
     solid_angle: f32,
 }
 
-/// The solid angle of the rectangle [x₀, x₁] × [y₀, y₁] at height z₀ ≠ 0 seen from the origin,
-/// with the z components b₀, b₁ of the normals of its edges y = y₀ and y = y₁, and
-/// k = 2π − γ₂ − γ₃.
-fn quad_angles(x0: f32, x1: f32, y0: f32, y1: f32, z0: f32) -> Option<(f32, f32, f32, f32)> {
+/// 1 − h and 1 + h for h = y/√(d² + y²), each without cancellation: for y ≥ 0,
+/// 1 − h = d²/(r(r + y)) with r = √(d² + y²), and symmetrically for y < 0.
+#[inline]
+fn one_minus_plus_h(y: f32, d2: f32) -> (f32, f32) {
+    let r = (d2 + y * y).sqrt();
+    let small = d2 / (r * (r + y.abs()));
+    let large = 1.0 + y.abs() / r;
+    if y >= 0.0 {
+        (small, large)
+    } else {
+        (large, small)
+    }
+}
+
+/// The map's constants for the rectangle [x₀, x₁] × [y₀, y₁] at height z₀ ≠ 0 seen from the
+/// origin: the z components b₀, b₁ of the normals of the planes through its edges y = y₀ and
+/// y = y₁, 1 − b₀², and k = 2π − γ₂ − γ₃ (the inner angles at the corners on the edge
+/// x = x₀).
+fn constants(x0: f32, x1: f32, y0: f32, y1: f32, z0: f32) -> Option<(f32, f32, f32, f32)> {
     let v00 = Vec3::new(x0, y0, z0);
     let v10 = Vec3::new(x1, y0, z0);
     let v11 = Vec3::new(x1, y1, z0);
     let v01 = Vec3::new(x0, y1, z0);
     let n0 = v00.cross(v10).try_normalize()?;
-    let n1 = v10.cross(v11).try_normalize()?;
     let n2 = v11.cross(v01).try_normalize()?;
     let n3 = v01.cross(v00).try_normalize()?;
-    let g0 = angle_between(-n0, n1);
-    let g1 = angle_between(-n1, n2);
     let g2 = angle_between(-n2, n3);
     let g3 = angle_between(-n3, n0);
-    let k = TAU - g2 - g3;
-    Some((g0 + g1 - k, n0.z, n2.z, k))
+    Some((n0.z, n2.z, n0.x * n0.x + n0.y * n0.y, TAU - g2 - g3))
+}
+
+/// The solid angle of the rectangle [x₀, x₁] × [y₀, y₁] at height z₀ seen from the origin, as
+/// two triangles' (no cancellation when it is small).
+fn solid_angle(x0: f32, x1: f32, y0: f32, y1: f32, z0: f32) -> f32 {
+    let (a, b, c, d) = (
+        Vec3::new(x0, y0, z0),
+        Vec3::new(x1, y0, z0),
+        Vec3::new(x1, y1, z0),
+        Vec3::new(x0, y1, z0),
+    );
+    triangle_solid_angle(Vec3::ZERO, a, b, c) + triangle_solid_angle(Vec3::ZERO, a, c, d)
 }
 
 impl SphericalRectangle {
@@ -126,12 +153,8 @@ impl SphericalRectangle {
         }
         let (x0, y0) = (d.dot(x), d.dot(y));
         let (x1, y1) = (x0 + l0, y0 + l1);
-        let (_, b0, b1, k) = quad_angles(x0, x1, y0, y1, z0)?;
-        // The angle sum cancels for small rectangles; two Van Oosterom–Strackee triangles
-        // do not.
-        let far = corner + edge0 + edge1;
-        let solid_angle = triangle_solid_angle(p, corner, corner + edge0, far)
-            + triangle_solid_angle(p, corner, far, corner + edge1);
+        let (b0, b1, b0_perp2, k) = constants(x0, x1, y0, y1, z0)?;
+        let solid_angle = solid_angle(x0, x1, y0, y1, z0);
         if solid_angle.is_nan() || solid_angle <= 0.0 {
             return None;
         }
@@ -147,6 +170,7 @@ impl SphericalRectangle {
             z0,
             b0,
             b1,
+            b0_perp2,
             k,
             solid_angle,
         })
@@ -175,24 +199,25 @@ impl SphericalRectangle {
     pub fn sample(&self, u: Vec2) -> Vec3 {
         let au = u.x * self.solid_angle + self.k;
         let fu = (au.cos() * self.b0 - self.b1) / au.sin();
-        let cu = (1.0 / (fu * fu + self.b0 * self.b0).sqrt()).copysign(fu);
-        let cu = cu.clamp(-1.0 + f32::EPSILON, 1.0 - f32::EPSILON);
-        let xu = -(cu * self.z0) / ((1.0 - cu) * (1.0 + cu)).sqrt();
+        // x_u = −z₀ c_u/√(1 − c_u²) with c_u = sign(f_u)/√(f_u² + b₀²), written as
+        // −z₀ sign(f_u)/√(f_u² − (1 − b₀²)), 1 − b₀² from the normal's other components
+        // (no cancellation when c_u → ±1, the point close to the rectangle's plane).
+        let xu = self.z0.abs().copysign(fu) / (fu * fu - self.b0_perp2).max(0.0).sqrt();
         let xu = if xu.is_nan() {
             self.x0
         } else {
             xu.clamp(self.x0, self.x1)
         };
         let d2 = xu * xu + self.z0 * self.z0;
-        let h0 = self.y0 / (d2 + self.y0 * self.y0).sqrt();
-        let h1 = self.y1 / (d2 + self.y1 * self.y1).sqrt();
-        let hv = h0 + u.y * (h1 - h0);
-        let hv2 = hv * hv;
-        let yv = if hv2 < 1.0 - 1e-6 {
-            (hv * d2.sqrt() / (1.0 - hv2).sqrt()).clamp(self.y0, self.y1)
-        } else {
-            self.y1
-        };
+        // h = y/√(d² + y²) uniform between h₀ and h₁; y = h d/√((1 − h)(1 + h)) with both
+        // factors interpolated from their values at y₀ and y₁, computed without
+        // cancellation (h near ±1 when the point is close to the rectangle's plane).
+        let (m0, p0) = one_minus_plus_h(self.y0, d2);
+        let (m1, p1) = one_minus_plus_h(self.y1, d2);
+        let (m, p) = (m0 + u.y * (m1 - m0), p0 + u.y * (p1 - p0));
+        let hv = 0.5 * (p - m);
+        let yv = (hv * d2.sqrt() / (m * p).sqrt()).clamp(self.y0, self.y1);
+        let yv = if yv.is_nan() { self.y1 } else { yv };
         self.origin + xu * self.x + yv * self.y + self.z0 * self.z
     }
 
@@ -208,14 +233,19 @@ impl SphericalRectangle {
         let u0 = if xu <= self.x0 {
             0.0
         } else {
-            quad_angles(self.x0, xu, self.y0, self.y1, self.z0)
-                .map_or(0.0, |(s, ..)| s / self.solid_angle)
+            solid_angle(self.x0, xu, self.y0, self.y1, self.z0) / self.solid_angle
         };
         let d2 = xu * xu + self.z0 * self.z0;
-        let h0 = self.y0 / (d2 + self.y0 * self.y0).sqrt();
-        let h1 = self.y1 / (d2 + self.y1 * self.y1).sqrt();
-        let h = yv / (d2 + yv * yv).sqrt();
-        let u1 = if h1 > h0 { (h - h0) / (h1 - h0) } else { 0.0 };
+        let (m0, p0) = one_minus_plus_h(self.y0, d2);
+        let (m1, p1) = one_minus_plus_h(self.y1, d2);
+        let (m, p) = one_minus_plus_h(yv, d2);
+        // (h − h₀)/(h₁ − h₀) from the better-conditioned of 1 − h and 1 + h.
+        let u1 = if yv >= 0.0 {
+            (m0 - m) / (m0 - m1)
+        } else {
+            (p - p0) / (p1 - p0)
+        };
+        let u1 = if u1.is_finite() { u1 } else { 0.0 };
         Vec2::new(u0, u1).clamp(Vec2::ZERO, Vec2::ONE)
     }
 }

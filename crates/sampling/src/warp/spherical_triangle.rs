@@ -31,9 +31,10 @@
 //! (a 10⁻³ error of the sub-triangle near the edge AB at Ω = 5·10⁻³): it is evaluated here in
 //! a form without cancellation (see `c_prime`), and all 1 − cos terms as ‖x − y‖²/2, which
 //! keeps the f32 map within 10⁻⁶ of the triangle's angular size against the same map in f64
-//! from Ω = 5·10⁻⁷ to 4.5 sr (this crate's `tests/spherical.rs`). Near 2π (the point next to
-//! the triangle's interior) C′ becomes ill-conditioned: the error is 5·10⁻⁵ at Ω = 6.1 and
-//! 5·10⁻³ at 6.265. Renderers use the map between [`SphericalTriangle::MIN_SOLID_ANGLE`] and
+//! from Ω = 5·10⁻⁷ to 4.5 sr (this crate's `tests/spherical.rs`), once the vertices are
+//! rotated so that AC is the longest side (otherwise a point 10⁻³ above an edge loses
+//! 3·10⁻³ of the projected solid angle). Near 2π (the point next to the triangle's interior)
+//! C′ becomes ill-conditioned: the error is 3·10⁻⁵ at Ω = 6.1 and 3·10⁻³ at 6.265. Renderers use the map between [`SphericalTriangle::MIN_SOLID_ANGLE`] and
 //! [`SphericalTriangle::MAX_SOLID_ANGLE`], and outside sample by area (small: the 1/r² over
 //! the light is then nearly constant) or by the receiver's cosine lobe (large: the light
 //! fills nearly the whole hemisphere).
@@ -47,9 +48,16 @@ use std::f32::consts::PI;
 use glam::{Vec2, Vec3};
 
 /// The angle between the unit vectors `a` and `b`, accurate at 0 and π (2 asin(|a − b|/2)
-/// rather than acos(a · b)).
+/// rather than acos(a · b), which loses half the digits there).
+///
+/// ```
+/// use glam::Vec3;
+/// let tiny = Vec3::new(1.0, 1e-5, 0.0).normalize();
+/// assert!((strahl_sampling::warp::angle_between(Vec3::X, tiny) - 1e-5).abs() < 1e-10);
+/// ```
+#[must_use]
 #[inline]
-pub(crate) fn angle_between(a: Vec3, b: Vec3) -> f32 {
+pub fn angle_between(a: Vec3, b: Vec3) -> f32 {
     if a.dot(b) < 0.0 {
         PI - 2.0 * ((a + b).length() * 0.5).min(1.0).asin()
     } else {
@@ -113,7 +121,7 @@ impl SphericalTriangle {
     pub const MIN_SOLID_ANGLE: f32 = 1e-6;
 
     /// The largest solid angle (sr) for which renderers should use the map: up to it the f32
-    /// map is within 10⁻⁴ of the f64 map (measured: 5·10⁻⁵ at 6.1 sr, 5·10⁻⁴ at 6.23 sr).
+    /// map is within 10⁻⁴ of the f64 map (measured: 3·10⁻⁵ at 6.1 sr, 4·10⁻⁴ at 6.23 sr).
     pub const MAX_SOLID_ANGLE: f32 = 6.1;
 
     /// The triangle `v0 v1 v2` as seen from `p`, or `None` if `p` is a vertex or in the
@@ -124,6 +132,21 @@ impl SphericalTriangle {
         let b = (v1 - p).try_normalize()?;
         let c = (v2 - p).try_normalize()?;
         let solid_angle = triangle_solid_angle(p, v0, v1, v2);
+        // The map is well conditioned when its longest side is AC (the arc C′ moves along):
+        // rotate the vertices so (measured: a 3·10⁻³ error of the projected solid angle at
+        // a point 10⁻³ above an edge otherwise).
+        let (ab, bc, ca) = (
+            (a - b).length_squared(),
+            (b - c).length_squared(),
+            (c - a).length_squared(),
+        );
+        let (a, b, c) = if ab >= bc && ab >= ca {
+            (b, c, a)
+        } else if bc >= ca {
+            (c, a, b)
+        } else {
+            (a, b, c)
+        };
         if solid_angle.is_nan() || solid_angle <= 0.0 {
             return None;
         }
@@ -184,8 +207,8 @@ impl SphericalTriangle {
     }
 
     /// Maps u ∈ [0, 1)² to a unit direction in the spherical triangle, uniform in solid angle
-    /// (density [`SphericalTriangle::pdf`]). u = (0, ·) goes to A's arc from B, (·, 0) to B,
-    /// (1, 1) to C.
+    /// (density [`SphericalTriangle::pdf`]). u = (0, ·) goes to the arc from B to A, (·, 0)
+    /// to B, (1, 1) to C (see [`SphericalTriangle::vertices`]).
     #[must_use]
     pub fn sample(&self, u: Vec2) -> Vec3 {
         let cp = self.c_prime(u.x * self.solid_angle);
@@ -214,9 +237,18 @@ impl SphericalTriangle {
         };
         // The area of ABC′ from its sides c = |AB|, b′ = |AC′| and the angle α between them:
         // tan(Â/2) = t_c t_b sin α / (1 + t_c t_b cos α), t = tan(side/2) = |x − y|/|x + y|.
+        // When b′ nears π the half tangent is ill-conditioned; Van Oosterom–Strackee on the
+        // unit vectors is accurate there (the triangle is large).
         let half_tan = |x: Vec3, y: Vec3| (x - y).length() / (x + y).length();
-        let tt = half_tan(self.a, self.b) * half_tan(self.a, cp);
-        let sub = 2.0 * (tt * self.sin_alpha).atan2(1.0 + tt * self.cos_alpha);
+        let tb = half_tan(self.a, cp);
+        let sub = if tb <= 1.0 {
+            let tt = half_tan(self.a, self.b) * tb;
+            2.0 * (tt * self.sin_alpha).atan2(1.0 + tt * self.cos_alpha)
+        } else {
+            let triple = self.a.dot(self.b.cross(cp)).abs();
+            let den = 1.0 + self.a.dot(self.b) + self.b.dot(cp) + cp.dot(self.a);
+            2.0 * triple.atan2(den)
+        };
         let u0 = sub / self.solid_angle;
         let den = one_minus_dot(cp, self.b);
         let u1 = if den > 0.0 {
@@ -227,8 +259,9 @@ impl SphericalTriangle {
         Vec2::new(u0, u1).clamp(Vec2::ZERO, Vec2::ONE)
     }
 
-    /// The unit vectors toward the triangle's vertices v₀, v₁, v₂ (A, B, C): the square's
-    /// corner (0, 1) maps to A, (0, 0) and (1, 0) to B, (1, 1) to C.
+    /// The unit vectors A, B, C toward the triangle's vertices, in the map's order (a
+    /// rotation of v₀, v₁, v₂ that makes AC the longest side): the square's corner (0, 1)
+    /// maps to A, (0, 0) and (1, 0) to B, (1, 1) to C.
     #[must_use]
     #[inline]
     pub fn vertices(&self) -> [Vec3; 3] {

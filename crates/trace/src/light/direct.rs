@@ -1,0 +1,234 @@
+//! The direct-light estimator at one shading point: light samples and BRDF samples, weighted
+//! by the power heuristic (see the module docs of `light`).
+
+use super::positive;
+use glam::Vec3;
+use strahl_geometry::{Intersect, SurfacePoint};
+use strahl_scene::Material;
+
+use super::brdf::Lobes;
+use super::emitter::Receiver;
+use super::{DirectLight, LightSelection, Lights, Selector, Strategy};
+use crate::optics::reflect;
+use crate::sampler::Dist;
+use crate::stats::RenderStats;
+
+/// What the estimator needs to know of the shading point.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Shading<'a> {
+    pub(crate) at: &'a SurfacePoint,
+    /// The unit normal, turned toward the viewer.
+    pub(crate) normal: Vec3,
+    /// The unit direction of the ray that hit the point.
+    pub(crate) eye: Vec3,
+    pub(crate) material: &'a Material,
+    /// The scene primitive hit (an emitter among them never lights itself).
+    pub(crate) primitive: u32,
+    pub(crate) time: f32,
+    pub(crate) depth: u32,
+}
+
+/// The power heuristic's weight of a sample of the strategy with density `a` (times its
+/// sample count) against the other's `b`: a² / (a² + b²).
+fn power_heuristic(a: f32, b: f32) -> f32 {
+    if !positive(a) {
+        0.0
+    } else if !positive(b) {
+        1.0
+    } else {
+        let r = b / a;
+        1.0 / (1.0 + r * r)
+    }
+}
+
+/// The estimator's state at one shading point.
+struct Estimator<'a> {
+    lights: &'a Lights,
+    config: DirectLight,
+    geometry: &'a dyn Intersect,
+    s: &'a Shading<'a>,
+    rx: Receiver,
+    lobes: Lobes,
+    exclude: Option<u32>,
+    selector: Selector<'a>,
+    /// Light and BRDF samples per shading point.
+    n_light: u32,
+    n_brdf: u32,
+}
+
+impl Estimator<'_> {
+    fn brdf(&self, l: Vec3) -> Vec3 {
+        let m = self.s.material;
+        m.diffuse_brdf() + m.phong_brdf(reflect(self.s.eye, self.s.normal).dot(l))
+    }
+
+    /// f L_e cos θ / (K p_L) · w_L of one light sample on emitter `j` chosen with probability
+    /// `pmf`, with the 2-D number `u`.
+    fn light_sample(&self, j: u32, pmf: f32, u: glam::Vec2, stats: &mut RenderStats) -> Vec3 {
+        let e = &self.lights.emitters[j as usize];
+        let Some(ls) = e.sample(&self.rx, u, self.config.sampling) else {
+            return Vec3::ZERO;
+        };
+        ls.method.count(&mut stats.drawn.light_methods);
+        let cos = self.s.normal.dot(ls.direction);
+        let f = self.brdf(ls.direction);
+        if cos <= 0.0 || f == Vec3::ZERO {
+            return Vec3::ZERO;
+        }
+        let p_light = pmf * ls.pdf;
+        let w = if self.n_brdf > 0 {
+            let p_brdf = self.lobes.pdf(ls.direction);
+            power_heuristic(self.n_light as f32 * p_light, self.n_brdf as f32 * p_brdf)
+        } else {
+            1.0
+        };
+        if w == 0.0 {
+            return Vec3::ZERO;
+        }
+        if w < 1.0 {
+            stats.drawn.mis_weighted += 1;
+        }
+        stats.rays.shadow += 1;
+        let shadow = self.s.at.spawn_between(&ls.at).with_time(self.s.time);
+        if self.geometry.occluded(&shadow) {
+            return Vec3::ZERO;
+        }
+        Self::checked(
+            f * e.radiance * (w * cos / (self.n_light as f32 * p_light)),
+            stats,
+        )
+    }
+
+    /// f L_e cos θ / (B p_B) · w_B of one BRDF sample with the numbers (`choice`, `u`).
+    fn brdf_sample(&self, choice: f32, u: glam::Vec2, stats: &mut RenderStats) -> Vec3 {
+        let w_dir = self.lobes.sample(choice, u);
+        let cos = self.s.normal.dot(w_dir);
+        let p_brdf = self.lobes.pdf(w_dir);
+        if cos <= 0.0 || !positive(p_brdf) {
+            return Vec3::ZERO;
+        }
+        let ray = self.s.at.spawn(w_dir).with_time(self.s.time);
+        let Some((j, _, y, ny)) = self.lights.intersect(&ray) else {
+            return Vec3::ZERO;
+        };
+        // The back of a light, or (by rounding) the light the point lies on.
+        if ny.dot(w_dir) >= 0.0 || Some(j) == self.exclude {
+            return Vec3::ZERO;
+        }
+        let e = &self.lights.emitters[j as usize];
+        let p_light = if self.n_light > 0 {
+            self.selector.pmf(j) * e.pdf(&self.rx, w_dir, y, self.config.sampling)
+        } else {
+            0.0
+        };
+        let w = power_heuristic(self.n_brdf as f32 * p_brdf, self.n_light as f32 * p_light);
+        if w == 0.0 {
+            return Vec3::ZERO;
+        }
+        if w < 1.0 {
+            stats.drawn.mis_weighted += 1;
+        }
+        let target = SurfacePoint {
+            point: y,
+            normal: ny,
+            magnitude: e.magnitude,
+        };
+        stats.rays.shadow += 1;
+        if self
+            .geometry
+            .occluded(&self.s.at.spawn_between(&target).with_time(self.s.time))
+        {
+            return Vec3::ZERO;
+        }
+        let f = self.brdf(w_dir);
+        Self::checked(
+            f * e.radiance * (w * cos / (self.n_brdf as f32 * p_brdf)),
+            stats,
+        )
+    }
+
+    /// `c` if finite; else 0, counted (a guard: the maps are built not to produce it).
+    fn checked(c: Vec3, stats: &mut RenderStats) -> Vec3 {
+        if c.is_finite() {
+            c
+        } else {
+            stats.drawn.dropped += 1;
+            Vec3::ZERO
+        }
+    }
+}
+
+/// The direct light of the area lights at the shading point `s` toward the viewer.
+pub(crate) fn direct(
+    lights: &Lights,
+    config: DirectLight,
+    geometry: &dyn Intersect,
+    s: &Shading<'_>,
+    dist: &mut Dist,
+    stats: &mut RenderStats,
+) -> Vec3 {
+    let Some(lobes) = Lobes::new(s.material, s.normal, s.eye) else {
+        return Vec3::ZERO;
+    };
+    let k = dist.light_samples;
+    let phong = s.material.specular.max_element() > 0.0;
+    let (n_light, n_brdf) = match config.strategy {
+        Strategy::Light => (k, 0),
+        Strategy::Brdf => (0, k),
+        Strategy::Mis => (k, if phong { k } else { 0 }),
+    };
+    let rx = Receiver {
+        point: s.at.point,
+        normal: s.normal,
+        time: s.time,
+    };
+    let exclude = lights.emitter_of(s.primitive);
+    let est = Estimator {
+        lights,
+        config,
+        geometry,
+        s,
+        rx,
+        lobes,
+        exclude,
+        selector: lights.selector(config.selection, rx, exclude),
+        n_light,
+        n_brdf,
+    };
+    let mut sum = Vec3::ZERO;
+    if n_light > 0 {
+        if config.selection == LightSelection::All {
+            for j in 0..lights.emitters.len() as u32 {
+                if Some(j) == est.exclude || !lights.emitters[j as usize].can_light(&est.rx) {
+                    continue;
+                }
+                for i in 0..n_light {
+                    let (_, u) = dist.light(i, s.depth, false);
+                    stats.drawn.light += 1;
+                    sum += est.light_sample(j, 1.0, u, stats);
+                }
+                dist.next_slot(s.depth);
+            }
+        } else {
+            let choose = est.selector.chooses();
+            for i in 0..n_light {
+                let (choice, u) = dist.light(i, s.depth, choose);
+                stats.drawn.light += 1;
+                match est.selector.select(choice) {
+                    Some((j, pmf)) => sum += est.light_sample(j, pmf, u, stats),
+                    None => stats.drawn.no_light += 1,
+                }
+            }
+            dist.next_slot(s.depth);
+        }
+    }
+    for i in 0..n_brdf {
+        let (choice, u) = dist.brdf(i, s.depth, est.lobes.chooses());
+        stats.drawn.brdf += 1;
+        sum += est.brdf_sample(choice, u, stats);
+    }
+    if n_brdf > 0 {
+        dist.next_slot(s.depth);
+    }
+    sum
+}

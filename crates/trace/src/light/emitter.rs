@@ -1,0 +1,483 @@
+//! One emitter: a triangle, a rectangle (two triangles of a mesh that form one) or a sphere,
+//! with its radiance, and how points on it are sampled from a receiver.
+//!
+//! A sample is a direction ω from the receiver x with its solid-angle density p(ω):
+//!
+//! - **spherical** (triangle: Arvo 1995; rectangle: Ureña et al. 2013): p = 1/Ω, and with
+//!   [`EmitterSampling::Projected`] u is first warped by the bilinear interpolation of the
+//!   receiver's cosines toward the square's corners' images, p = bilinear(u)/Ω, so that a
+//!   diffuse receiver's estimate f L_e cos θ/p is nearly constant;
+//! - **area** (where the spherical map's f32 error is too large, Ω below the map's
+//!   `MIN_SOLID_ANGLE`, or with [`EmitterSampling::Area`]): y uniform on the surface,
+//!   p = r²/(A |cos θ_y|);
+//! - **cosine** (Ω above the map's `MAX_SOLID_ANGLE`: the light fills nearly the whole
+//!   hemisphere): ω from the receiver's cosine lobe, kept if it hits the emitter,
+//!   p = cos θ_x/π;
+//! - **cone** (spheres, from outside): uniform in the cone of directions that hit it.
+//!
+//! Which one applies is a function of (x, n) alone, so [`Emitter::pdf`] evaluates the density
+//! of any direction (a BRDF sample that found the light) for multiple importance sampling.
+
+use std::f32::consts::{FRAC_1_PI, PI};
+
+use glam::{Vec2, Vec3};
+use strahl_geometry::{Aabb, Frame, Ray, Sphere, SurfacePoint, Triangle};
+use strahl_sampling::warp::{
+    SphericalRectangle, SphericalTriangle, angle_between, bilinear_pdf, sample_sphere_solid_angle,
+    sphere_solid_angle_pdf, square_to_bilinear, square_to_cosine_hemisphere, square_to_triangle,
+    triangle_solid_angle,
+};
+
+use super::EmitterSampling;
+use crate::stats::LightMethods;
+
+/// The shape of an emitter, at shutter open.
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Shape {
+    Triangle(Triangle),
+    /// `corner + s·edge0 + t·edge1`, s, t ∈ [0, 1], edges orthogonal, normal `edge0 × edge1`.
+    Rectangle {
+        corner: Vec3,
+        edge0: Vec3,
+        edge1: Vec3,
+    },
+    Sphere(Sphere),
+}
+
+/// How a light sample was drawn (for the statistics).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(crate) enum Method {
+    SphericalTriangle,
+    SphericalRectangle,
+    SphereCone,
+    Area,
+    Cosine,
+}
+
+impl Method {
+    pub(crate) fn count(self, m: &mut LightMethods) {
+        match self {
+            Self::SphericalTriangle => m.spherical_triangle += 1,
+            Self::SphericalRectangle => m.spherical_rectangle += 1,
+            Self::SphereCone => m.sphere_cone += 1,
+            Self::Area => m.area += 1,
+            Self::Cosine => m.cosine += 1,
+        }
+    }
+}
+
+/// The shading point that receives the light: position, unit normal facing the viewer (the
+/// side that is lit), and the ray's instant.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Receiver {
+    pub(crate) point: Vec3,
+    pub(crate) normal: Vec3,
+    pub(crate) time: f32,
+}
+
+/// A point on an emitter seen from a receiver.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct LightSample {
+    /// The point on the light (where the shadow ray ends) with the light's normal.
+    pub(crate) at: SurfacePoint,
+    /// The unit direction from the receiver to it.
+    pub(crate) direction: Vec3,
+    /// The solid-angle density of the direction.
+    pub(crate) pdf: f32,
+    pub(crate) method: Method,
+}
+
+/// An emissive surface ready for sampling.
+#[derive(Clone, Debug)]
+pub(crate) struct Emitter {
+    pub(crate) shape: Shape,
+    /// The unit normal of a planar emitter (the side it emits to); zero for a sphere.
+    pub(crate) normal: Vec3,
+    pub(crate) area: f32,
+    /// Emitted radiance L_e.
+    pub(crate) radiance: Vec3,
+    /// Its displacement over the shutter interval.
+    pub(crate) motion: Vec3,
+    /// The largest coordinate of the shape (for offsetting shadow rays).
+    pub(crate) magnitude: f32,
+    /// L̄_e A, the mean channel's power over π: the light tree's weight, on the scale of the
+    /// irradiance it sends to a point at unit distance (a leaf's exact importance).
+    pub(crate) power: f32,
+    /// Its bounds over the shutter interval.
+    pub(crate) bounds: Aabb,
+}
+
+/// Which map samples an emitter from a receiver, decided from (x, n) alone.
+enum Map {
+    Triangle(SphericalTriangle),
+    Rectangle(SphericalRectangle),
+    Area,
+    Cosine,
+    Cone,
+}
+
+/// The mean of the channels.
+pub(crate) fn mean(c: Vec3) -> f32 {
+    (c.x + c.y + c.z) / 3.0
+}
+
+impl Emitter {
+    pub(crate) fn new(shape: Shape, radiance: Vec3, motion: Vec3) -> Self {
+        let (normal, area, bounds) = match shape {
+            Shape::Triangle(t) => (t.normal().unwrap_or(Vec3::ZERO), t.area(), t.aabb()),
+            Shape::Rectangle {
+                corner,
+                edge0,
+                edge1,
+            } => (
+                edge0.cross(edge1).normalize_or_zero(),
+                edge0.cross(edge1).length(),
+                Aabb::from_points([
+                    corner,
+                    corner + edge0,
+                    corner + edge1,
+                    corner + edge0 + edge1,
+                ]),
+            ),
+            Shape::Sphere(s) => (Vec3::ZERO, s.area(), s.aabb()),
+        };
+        let moved = Aabb {
+            min: bounds.min + motion,
+            max: bounds.max + motion,
+        };
+        let magnitude = bounds.min.abs().max(bounds.max.abs()).max_element();
+        Self {
+            shape,
+            normal,
+            area,
+            radiance,
+            motion,
+            magnitude: magnitude.max(moved.min.abs().max(moved.max.abs()).max_element()),
+            power: mean(radiance) * area,
+            bounds: bounds.union(moved),
+        }
+    }
+
+    /// The vertices of a planar emitter (3 or 4, in order around it), shifted by `shift`.
+    fn polygon(&self, shift: Vec3) -> ([Vec3; 4], usize) {
+        match self.shape {
+            Shape::Triangle(t) => ([t.v0 + shift, t.v1 + shift, t.v2 + shift, Vec3::ZERO], 3),
+            Shape::Rectangle {
+                corner,
+                edge0,
+                edge1,
+            } => {
+                let c = corner + shift;
+                ([c, c + edge0, c + edge0 + edge1, c + edge1], 4)
+            }
+            Shape::Sphere(_) => ([Vec3::ZERO; 4], 0),
+        }
+    }
+
+    /// Whether any of the light can reach the receiver's lit side, ignoring occlusion: the
+    /// receiver is in front of a planar emitter and the emitter reaches above its horizon.
+    pub(crate) fn can_light(&self, rx: &Receiver) -> bool {
+        let shift = rx.time * self.motion;
+        if let Shape::Sphere(s) = self.shape {
+            let to = s.center + shift - rx.point;
+            return rx.normal.dot(to) > -s.radius && to.length_squared() > s.radius * s.radius;
+        }
+        let (v, k) = self.polygon(shift);
+        self.normal.dot(rx.point - v[0]) > 0.0
+            && v[..k].iter().any(|q| rx.normal.dot(*q - rx.point) > 0.0)
+    }
+
+    /// The light's unoccluded irradiance at the receiver (mean channel), the selection's
+    /// importance: Lambert's formula for a polygon clipped to the receiver's hemisphere, and an
+    /// upper bound for a sphere. Positive wherever [`Emitter::can_light`] holds (floored at
+    /// 10⁻⁴ of L̄_e times the solid angle bound, so that rounding never makes it 0).
+    pub(crate) fn importance(&self, rx: &Receiver) -> f32 {
+        if !self.can_light(rx) {
+            return 0.0;
+        }
+        let shift = rx.time * self.motion;
+        let le = mean(self.radiance);
+        if let Shape::Sphere(s) = self.shape {
+            let to = s.center + shift - rx.point;
+            let d = to.length();
+            let sin_max = (s.radius / d).min(1.0);
+            let cos_max = (1.0 - sin_max * sin_max).max(0.0).sqrt();
+            let omega = 2.0 * PI * sin_max * sin_max / (1.0 + cos_max);
+            let theta_c = (rx.normal.dot(to) / d).clamp(-1.0, 1.0).acos();
+            let cos = (theta_c - sin_max.asin()).max(0.0).cos().max(1e-4);
+            return le * omega * cos;
+        }
+        let (v, k) = self.polygon(shift);
+        let e = clipped_polygon_irradiance(rx.point, rx.normal, &v[..k]);
+        let d2 = (v[0] - rx.point).length_squared().max(f32::MIN_POSITIVE);
+        let bound = (self.area / d2).min(2.0 * PI);
+        le * e.max(1e-4 * bound)
+    }
+
+    /// Which map applies at the receiver, with the emitter shifted to the receiver's instant.
+    fn map(&self, rx: &Receiver, mode: EmitterSampling, shift: Vec3) -> Map {
+        let p = rx.point;
+        match self.shape {
+            Shape::Sphere(_) => Map::Cone,
+            _ if mode == EmitterSampling::Area => Map::Area,
+            Shape::Triangle(t) => {
+                let (v0, v1, v2) = (t.v0 + shift, t.v1 + shift, t.v2 + shift);
+                let omega = triangle_solid_angle(p, v0, v1, v2);
+                if omega > SphericalTriangle::MAX_SOLID_ANGLE {
+                    Map::Cosine
+                } else if omega < SphericalTriangle::MIN_SOLID_ANGLE {
+                    Map::Area
+                } else {
+                    SphericalTriangle::new(p, v0, v1, v2).map_or(Map::Area, Map::Triangle)
+                }
+            }
+            Shape::Rectangle {
+                corner,
+                edge0,
+                edge1,
+            } => match SphericalRectangle::new(p, corner + shift, edge0, edge1) {
+                Some(r) if r.solid_angle() > SphericalRectangle::MAX_SOLID_ANGLE => Map::Cosine,
+                Some(r) if r.solid_angle() >= SphericalRectangle::MIN_SOLID_ANGLE => {
+                    Map::Rectangle(r)
+                }
+                _ => Map::Area,
+            },
+        }
+    }
+
+    /// The bilinear warp's corner weights: the receiver's cosines toward the points that the
+    /// square's corners (0, 0), (1, 0), (0, 1), (1, 1) map to, floored at 0.01 (pbrt-v4).
+    fn weights(n: Vec3, corners: [Vec3; 4]) -> [f32; 4] {
+        corners.map(|w| n.dot(w).max(0.01))
+    }
+
+    /// A point on the emitter seen from the receiver, for the 2-D number `u`; `None` if the
+    /// sample cannot light the receiver (a cosine sample that missed, the back of the light,
+    /// a degenerate direction).
+    pub(crate) fn sample(
+        &self,
+        rx: &Receiver,
+        u: Vec2,
+        mode: EmitterSampling,
+    ) -> Option<LightSample> {
+        let shift = rx.time * self.motion;
+        let p = rx.point;
+        let (y, ny, pdf, method) = match self.map(rx, mode, shift) {
+            Map::Triangle(st) => {
+                let [a, b, c] = st.vertices();
+                let (u, pu) = self.warp(mode, rx.normal, [b, b, a, c], u);
+                let w = st.sample(u);
+                let y = self.hit_plane(p, w, shift)?;
+                (y, self.normal, pu * st.pdf(), Method::SphericalTriangle)
+            }
+            Map::Rectangle(r) => {
+                let Shape::Rectangle {
+                    corner,
+                    edge0,
+                    edge1,
+                } = self.shape
+                else {
+                    unreachable!("a rectangle's map")
+                };
+                let c = corner + shift;
+                let corners = [c, c + edge0, c + edge1, c + edge0 + edge1]
+                    .map(|q| (q - p).normalize_or_zero());
+                let (u, pu) = self.warp(mode, rx.normal, corners, u);
+                (
+                    r.sample(u),
+                    self.normal,
+                    pu * r.pdf(),
+                    Method::SphericalRectangle,
+                )
+            }
+            Map::Area => {
+                let y = self.area_point(u, shift);
+                let to = y - p;
+                let r2 = to.length_squared();
+                let cos_y = self.normal.dot(to).abs() / r2.sqrt();
+                (y, self.normal, r2 / (self.area * cos_y), Method::Area)
+            }
+            Map::Cosine => {
+                let w = Frame::from_z(rx.normal).to_world(square_to_cosine_hemisphere(u));
+                let (_, y, _) = self.intersect(&Ray::new(p, w).with_time(rx.time))?;
+                (y, self.normal, rx.normal.dot(w) * FRAC_1_PI, Method::Cosine)
+            }
+            Map::Cone => {
+                let Shape::Sphere(s) = self.shape else {
+                    unreachable!("a sphere's map")
+                };
+                let s = Sphere::new(s.center + shift, s.radius);
+                let w = sample_sphere_solid_angle(u, p, s.center, s.radius)?;
+                let (t0, t1) = s.intersect_roots(&Ray::new(p, w))?;
+                let y = s.project(p + w * if t0 > 0.0 { t0 } else { t1 });
+                (
+                    y,
+                    s.normal(y),
+                    sphere_solid_angle_pdf(p, s.center, s.radius),
+                    Method::SphereCone,
+                )
+            }
+        };
+        let direction = (y - p).try_normalize()?;
+        // One-sided: the light leaves on its normal's side (a sphere: outward).
+        if !(pdf.is_finite() && pdf > 0.0) || ny.dot(direction) >= 0.0 {
+            return None;
+        }
+        Some(LightSample {
+            at: SurfacePoint {
+                point: y,
+                normal: ny,
+                magnitude: self.magnitude,
+            },
+            direction,
+            pdf,
+            method,
+        })
+    }
+
+    /// u warped by the bilinear interpolation of the receiver's cosines toward `corners`
+    /// (with [`EmitterSampling::Projected`]), and the warp's density.
+    fn warp(&self, mode: EmitterSampling, n: Vec3, corners: [Vec3; 4], u: Vec2) -> (Vec2, f32) {
+        if mode != EmitterSampling::Projected {
+            return (u, 1.0);
+        }
+        let w = Self::weights(n, corners);
+        let uw = square_to_bilinear(u, w);
+        (uw, bilinear_pdf(uw, w))
+    }
+
+    /// The solid-angle density with which [`Emitter::sample`] draws the direction `w` from the
+    /// receiver toward the point `y` on the emitter (0 if it never would).
+    pub(crate) fn pdf(&self, rx: &Receiver, w: Vec3, y: Vec3, mode: EmitterSampling) -> f32 {
+        let shift = rx.time * self.motion;
+        let p = rx.point;
+        let projected = mode == EmitterSampling::Projected;
+        match self.map(rx, mode, shift) {
+            Map::Triangle(st) => {
+                let [a, b, c] = st.vertices();
+                let pu = if projected {
+                    let weights = Self::weights(rx.normal, [b, b, a, c]);
+                    bilinear_pdf(st.invert(w), weights)
+                } else {
+                    1.0
+                };
+                pu * st.pdf()
+            }
+            Map::Rectangle(r) => {
+                let Shape::Rectangle {
+                    corner,
+                    edge0,
+                    edge1,
+                } = self.shape
+                else {
+                    unreachable!("a rectangle's map")
+                };
+                let pu = if projected {
+                    let c = corner + shift;
+                    let corners = [c, c + edge0, c + edge1, c + edge0 + edge1]
+                        .map(|q| (q - p).normalize_or_zero());
+                    bilinear_pdf(r.invert(y), Self::weights(rx.normal, corners))
+                } else {
+                    1.0
+                };
+                pu * r.pdf()
+            }
+            Map::Area => {
+                let to = y - p;
+                let r2 = to.length_squared();
+                r2 / (self.area * (self.normal.dot(to).abs() / r2.sqrt()))
+            }
+            Map::Cosine => rx.normal.dot(w).max(0.0) * FRAC_1_PI,
+            Map::Cone => {
+                let Shape::Sphere(s) = self.shape else {
+                    unreachable!("a sphere's map")
+                };
+                sphere_solid_angle_pdf(p, s.center + shift, s.radius)
+            }
+        }
+    }
+
+    /// Where the unit direction `w` from `p` meets the emitter's plane, if ahead.
+    fn hit_plane(&self, p: Vec3, w: Vec3, shift: Vec3) -> Option<Vec3> {
+        let (v, _) = self.polygon(shift);
+        let t = self.normal.dot(v[0] - p) / self.normal.dot(w);
+        (t.is_finite() && t > 0.0).then(|| p + t * w)
+    }
+
+    /// A point uniform in area (the 2-D number `u`), at shift.
+    fn area_point(&self, u: Vec2, shift: Vec3) -> Vec3 {
+        match self.shape {
+            Shape::Triangle(t) => t.point(square_to_triangle(u)) + shift,
+            Shape::Rectangle {
+                corner,
+                edge0,
+                edge1,
+            } => corner + shift + u.x * edge0 + u.y * edge1,
+            Shape::Sphere(s) => s.center + shift,
+        }
+    }
+
+    /// The nearest hit of `ray` (any direction length) with the emitter at the ray's time:
+    /// the parameter, the point and the emitter's normal there.
+    pub(crate) fn intersect(&self, ray: &Ray) -> Option<(f32, Vec3, Vec3)> {
+        let shift = ray.time * self.motion;
+        match self.shape {
+            Shape::Triangle(t) => {
+                let t = Triangle::new(t.v0 + shift, t.v1 + shift, t.v2 + shift);
+                let hit = t.intersect(ray)?;
+                Some((hit.t, t.point(hit.barycentrics()), self.normal))
+            }
+            Shape::Rectangle {
+                corner,
+                edge0,
+                edge1,
+            } => {
+                let q = strahl_geometry::Quad::new(corner + shift, edge0, edge1);
+                let hit = q.intersect(ray)?;
+                Some((hit.t, q.point(hit.uv), self.normal))
+            }
+            Shape::Sphere(s) => {
+                let s = Sphere::new(s.center + shift, s.radius);
+                let hit = s.intersect(ray)?;
+                let y = s.project(ray.at(hit.t));
+                Some((hit.t, y, s.normal(y)))
+            }
+        }
+    }
+}
+
+/// The irradiance per unit radiance at `p` (unit normal `n`) from the planar polygon `v`, the
+/// part above the tangent plane only: the polygon clipped to n · (y − p) ≥ 0
+/// (Sutherland–Hodgman), then Lambert's formula E/L = ½ |Σᵢ βᵢ n · (uᵢ × uᵢ₊₁)/|uᵢ × uᵢ₊₁||
+/// with uᵢ the unit vectors to the vertices and βᵢ the angle between consecutive ones.
+pub(crate) fn clipped_polygon_irradiance(p: Vec3, n: Vec3, v: &[Vec3]) -> f32 {
+    let mut clipped = [Vec3::ZERO; 5];
+    let mut k = 0;
+    for i in 0..v.len() {
+        let (a, b) = (v[i] - p, v[(i + 1) % v.len()] - p);
+        let (ha, hb) = (n.dot(a), n.dot(b));
+        if ha >= 0.0 {
+            clipped[k] = a;
+            k += 1;
+        }
+        if (ha >= 0.0) != (hb >= 0.0) {
+            clipped[k] = a + (b - a) * (ha / (ha - hb));
+            k += 1;
+        }
+    }
+    let mut sum = 0.0f32;
+    for i in 0..k {
+        let (Some(a), Some(b)) = (
+            clipped[i].try_normalize(),
+            clipped[(i + 1) % k].try_normalize(),
+        ) else {
+            continue;
+        };
+        let c = a.cross(b);
+        let len = c.length();
+        if len > 0.0 {
+            sum += angle_between(a, b) * n.dot(c) / len;
+        }
+    }
+    0.5 * sum.abs()
+}

@@ -1,0 +1,347 @@
+//! Direct light from area lights for the distributed tracer: the emitter table, how a shadow
+//! sample chooses an emitter and a point on it, BRDF samples that find emitters, and their
+//! combination by multiple importance sampling.
+//!
+//! At a shading point x with normal n, the direct light is
+//!
+//! ```text
+//! L_d(x, ω_o) = Σ_emitters ∫ f(ω_o, ω) L_e V cos θ_x dω,   f = ρ/π + kₛ (n + 2)/(2π) cosⁿ α.
+//! ```
+//!
+//! Two strategies sample ω:
+//!
+//! - **light sampling**: an emitter j chosen with probability P(j | x) ([`LightSelection`]),
+//!   then a direction toward it with density p_j(ω) ([`EmitterSampling`]: by area, uniform in
+//!   solid angle (Arvo 1995; Ureña, Fajardo and King 2013), or in solid angle warped by the
+//!   cosine at x); density p_L(ω) = P(j | x) p_j(ω);
+//! - **BRDF sampling**: ω from the lobes of f cos θ (cosine for ρ, the normalised Phong lobe
+//!   around the mirror direction for kₛ, chosen by their albedos), density p_B(ω); the ray
+//!   finds the nearest emitter through the light tree's boxes, then one shadow ray checks
+//!   that nothing is in between.
+//!
+//! With K light samples and B BRDF samples the estimator (Veach and Guibas, "Optimally
+//! Combining Sampling Techniques for Monte Carlo Rendering", SIGGRAPH 1995) is
+//!
+//! ```text
+//! L_d ≈ (1/K) Σ_k w_L f L_e V cos θ / p_L + (1/B) Σ_b w_B f L_e V cos θ / p_B,
+//! w_L = (K p_L)² / ((K p_L)² + (B p_B)²),   w_B = (B p_B)² / ((K p_L)² + (B p_B)²)
+//! ```
+//!
+//! (the power heuristic, β = 2), unbiased since w_L + w_B = 1 wherever either density is
+//! positive. [`Strategy::Light`] is B = 0, [`Strategy::Brdf`] is K = 0; [`Strategy::Mis`] uses
+//! both at materials with a Phong lobe and light samples alone at purely diffuse ones, where
+//! the BRDF rays were measured to cost more than they gain (see `Strategy::Mis`). Mirror and
+//! glass stay ideal: their rays are traced by the recursion and see emitters directly.
+
+mod brdf;
+mod direct;
+mod emitter;
+mod tree;
+
+pub(crate) use direct::{Shading, direct};
+pub(crate) use emitter::{Emitter, Receiver, Shape};
+
+use glam::Vec3;
+use strahl_geometry::{Ray, Triangle};
+use strahl_scene::{Scene, Shape as SceneShape};
+
+use tree::{LightTree, Weights};
+
+/// How the direct light of area lights is estimated (see the module docs of
+/// [`Distributed`](crate::Distributed)).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Strategy {
+    /// Shadow rays toward points sampled on the lights alone.
+    Light,
+    /// Directions sampled from the BRDF alone (cosine lobe for ρ, Phong lobe for kₛ), which
+    /// find the lights they hit.
+    Brdf,
+    /// Both, combined by multiple importance sampling with the power heuristic, at materials
+    /// with a Phong lobe (kₛ > 0); light samples alone at purely diffuse materials.
+    #[default]
+    Mis,
+}
+
+/// Which area light a shadow sample goes to.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum LightSelection {
+    /// Every emitter gets the light samples: the cost grows with their number (the plain
+    /// estimator, a reference).
+    All,
+    /// One emitter per sample, with probability proportional to its power (π L_e A).
+    Power,
+    /// One emitter per sample, chosen through the light tree (Conty Estevez and Kulla 2018)
+    /// in proportion to an estimate of its unoccluded contribution at the shading point.
+    #[default]
+    Tree,
+}
+
+/// How a point on the chosen emitter is sampled.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum EmitterSampling {
+    /// Uniformly by area, density r²/(A cos θ_y) in solid angle: unbounded next to the light.
+    Area,
+    /// Uniformly in the solid angle the emitter subtends (spherical triangles and
+    /// rectangles, spheres by their cone), falling back to area sampling where that is too
+    /// small for the f32 maps and to the receiver's cosine lobe where it fills nearly the
+    /// hemisphere.
+    SolidAngle,
+    /// As `SolidAngle`, with the square first warped by the bilinear interpolation of the
+    /// receiver's cosine toward the corners (pbrt-v4): a diffuse receiver under a uniform
+    /// light is then nearly noise-free.
+    #[default]
+    Projected,
+}
+
+/// Whether `x` is positive (false for NaN).
+pub(crate) fn positive(x: f32) -> bool {
+    x > 0.0
+}
+
+/// The distributed tracer's settings for the direct light of area lights.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct DirectLight {
+    /// Light samples, BRDF samples, or both.
+    pub strategy: Strategy,
+    /// Which emitter a light sample goes to.
+    pub selection: LightSelection,
+    /// How a point on it is drawn.
+    pub sampling: EmitterSampling,
+}
+
+/// The scene's emitters, ready for sampling.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Lights {
+    pub(crate) emitters: Vec<Emitter>,
+    /// The emitter of each scene primitive (`u32::MAX`: none).
+    of_primitive: Vec<u32>,
+    tree: LightTree,
+    /// The cumulative power distribution (for [`LightSelection::Power`]).
+    power_cdf: Vec<f32>,
+}
+
+/// If the triangles `a` and `b` share an edge and together form a rectangle with `a`'s
+/// orientation, that rectangle as (corner, edge0, edge1) with edge0 × edge1 along `a`'s normal.
+fn rectangle(a: &Triangle, b: &Triangle) -> Option<(Vec3, Vec3, Vec3)> {
+    let (va, vb) = ([a.v0, a.v1, a.v2], [b.v0, b.v1, b.v2]);
+    // The vertex of b not in a, and the edge of a it sits across.
+    let free: Vec<Vec3> = vb.iter().copied().filter(|v| !va.contains(v)).collect();
+    let [d] = free[..] else { return None };
+    for i in 0..3 {
+        let (p, q, r) = (va[i], va[(i + 1) % 3], va[(i + 2) % 3]);
+        if !(vb.contains(&p) && vb.contains(&q)) {
+            continue;
+        }
+        // The quad r, p, d, q (going around); it is a parallelogram if d = p + q − r.
+        let (e0, e1) = (p - r, q - r);
+        let scale = e0.length() + e1.length();
+        let square = e0.dot(e1).abs() <= 1e-5 * e0.length() * e1.length();
+        if (p + q - r - d).length() <= 1e-5 * scale && square {
+            let n = a.cross();
+            return Some(if e0.cross(e1).dot(n) > 0.0 {
+                (r, e0, e1)
+            } else {
+                (r, e1, e0)
+            });
+        }
+    }
+    None
+}
+
+impl Lights {
+    /// The emissive objects of `scene`, each triangle an emitter except where two consecutive
+    /// triangles of a mesh form a rectangle, which becomes one.
+    pub(crate) fn new(scene: &Scene) -> Self {
+        let mut emitters = Vec::new();
+        let mut of_primitive = Vec::new();
+        for object in scene.objects() {
+            let material = scene.material(object.material);
+            let emissive = material.is_emissive();
+            let push = |shape, emitters: &mut Vec<Emitter>| {
+                emitters.push(Emitter::new(shape, material.emission, object.motion));
+                emitters.len() as u32 - 1
+            };
+            match &object.shape {
+                SceneShape::Sphere(s) => {
+                    let id = if emissive {
+                        push(Shape::Sphere(*s), &mut emitters)
+                    } else {
+                        u32::MAX
+                    };
+                    of_primitive.push(id);
+                }
+                SceneShape::Mesh(m) if emissive => {
+                    let mut f = 0;
+                    while f < m.len() {
+                        let t = m.triangle(f);
+                        if t.is_degenerate() {
+                            of_primitive.push(u32::MAX);
+                            f += 1;
+                            continue;
+                        }
+                        let pair = (f + 1 < m.len())
+                            .then(|| rectangle(&t, &m.triangle(f + 1)))
+                            .flatten();
+                        if let Some((corner, edge0, edge1)) = pair {
+                            let id = push(
+                                Shape::Rectangle {
+                                    corner,
+                                    edge0,
+                                    edge1,
+                                },
+                                &mut emitters,
+                            );
+                            of_primitive.extend([id, id]);
+                            f += 2;
+                        } else {
+                            let id = push(Shape::Triangle(t), &mut emitters);
+                            of_primitive.push(id);
+                            f += 1;
+                        }
+                    }
+                }
+                SceneShape::Mesh(m) => of_primitive.extend(std::iter::repeat_n(u32::MAX, m.len())),
+            }
+        }
+        let mut total = 0.0f64;
+        let mut power_cdf: Vec<f32> = emitters
+            .iter()
+            .map(|e| {
+                total += f64::from(e.power);
+                total as f32
+            })
+            .collect();
+        for c in &mut power_cdf {
+            *c /= total as f32;
+        }
+        Self {
+            tree: LightTree::new(&emitters),
+            emitters,
+            of_primitive,
+            power_cdf,
+        }
+    }
+
+    /// Whether the scene has no area light.
+    pub(crate) fn is_empty(&self) -> bool {
+        self.emitters.is_empty()
+    }
+
+    /// The emitter that scene primitive `p` belongs to.
+    pub(crate) fn emitter_of(&self, p: u32) -> Option<u32> {
+        self.of_primitive
+            .get(p as usize)
+            .copied()
+            .filter(|&e| e != u32::MAX)
+    }
+
+    /// The emitter choice at one receiver; `exclude` is the emitter the receiver lies on.
+    pub(crate) fn selector(
+        &self,
+        selection: LightSelection,
+        rx: Receiver,
+        exclude: Option<u32>,
+    ) -> Selector<'_> {
+        let root = match selection {
+            LightSelection::Tree => self.tree.root_weights(&self.emitters, &rx, exclude),
+            _ => None,
+        };
+        Selector {
+            lights: self,
+            selection,
+            rx,
+            exclude,
+            root,
+        }
+    }
+
+    /// The share of emitter j in the total power.
+    fn power_share(&self, j: u32) -> f32 {
+        let j = j as usize;
+        self.power_cdf[j] - if j == 0 { 0.0 } else { self.power_cdf[j - 1] }
+    }
+
+    /// The nearest emitter along `ray`: `(emitter, t, point, normal)`.
+    pub(crate) fn intersect(&self, ray: &Ray) -> Option<(u32, f32, Vec3, Vec3)> {
+        self.tree.intersect(&self.emitters, ray)
+    }
+}
+
+/// How light samples choose an emitter at one receiver.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Selector<'a> {
+    lights: &'a Lights,
+    selection: LightSelection,
+    rx: Receiver,
+    exclude: Option<u32>,
+    /// The root leaf's weights (with a handful of emitters), computed once.
+    root: Option<Weights>,
+}
+
+impl Selector<'_> {
+    /// Whether a light sample needs its 1-D number: not when only one emitter can be chosen.
+    pub(crate) fn chooses(&self) -> bool {
+        match (self.selection, &self.root) {
+            (LightSelection::All, _) => false,
+            (LightSelection::Tree, Some(w)) => w.choices() > 1,
+            _ => self.lights.emitters.len() > 1,
+        }
+    }
+
+    /// One emitter for a light sample with the number `u`, and its probability (not for
+    /// [`LightSelection::All`], which samples each).
+    pub(crate) fn select(&self, u: f32) -> Option<(u32, f32)> {
+        let l = self.lights;
+        match self.selection {
+            LightSelection::Tree => {
+                l.tree
+                    .sample(&l.emitters, &self.rx, self.exclude, self.root.as_ref(), u)
+            }
+            LightSelection::Power => {
+                // Renormalised without the excluded emitter: u scaled onto the rest.
+                let skip = self.exclude.map_or(0.0, |j| l.power_share(j));
+                let mut u = u * (1.0 - skip);
+                if let Some(j) = self.exclude {
+                    let lo = if j == 0 {
+                        0.0
+                    } else {
+                        l.power_cdf[j as usize - 1]
+                    };
+                    if u >= lo {
+                        u += skip;
+                    }
+                }
+                let j = l
+                    .power_cdf
+                    .partition_point(|&c| c <= u)
+                    .min(l.power_cdf.len() - 1) as u32;
+                let p = l.power_share(j) / (1.0 - skip);
+                (Some(j) != self.exclude && p > 0.0).then_some((j, p))
+            }
+            LightSelection::All => unreachable!("LightSelection::All samples every emitter"),
+        }
+    }
+
+    /// The probability that [`Selector::select`] chooses emitter `j`; for
+    /// [`LightSelection::All`], 1 if `j` is sampled at all.
+    pub(crate) fn pmf(&self, j: u32) -> f32 {
+        let l = self.lights;
+        if Some(j) == self.exclude {
+            return 0.0;
+        }
+        match self.selection {
+            LightSelection::Tree => {
+                l.tree
+                    .pmf(&l.emitters, &self.rx, self.exclude, self.root.as_ref(), j)
+            }
+            LightSelection::Power => {
+                let skip = self.exclude.map_or(0.0, |e| l.power_share(e));
+                l.power_share(j) / (1.0 - skip)
+            }
+            LightSelection::All => f32::from(u8::from(l.emitters[j as usize].can_light(&self.rx))),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests;

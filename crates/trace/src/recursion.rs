@@ -1,0 +1,275 @@
+//! The recursion both tracers share (Whitted 1980; Cook, Porter and Carpenter 1984): at the
+//! nearest hit of a ray, emission, the ambient term, the local model at every light, and the
+//! reflected and refracted rays, traced to `max_depth` or until their weight falls below
+//! `min_weight` (see [`Whitted`] for the formula). [`Whitted`]'s settings configure it; the
+//! distributed tracer adds a sampler ([`Dist`]), with which area lights are sampled by the
+//! direct-light estimator of [`crate::light`] instead of being points, and glossy materials
+//! spread their reflected and refracted rays over a cosⁿ lobe.
+
+use glam::Vec3;
+use strahl_geometry::{Frame, Ray};
+use strahl_sampling::warp::square_to_phong_lobe;
+
+use crate::light::{self, Shading};
+use crate::optics::{fresnel_dielectric, reflect, refract};
+use crate::sampler::Dist;
+use crate::stats::RenderStats;
+use crate::tree::{RayKind, RayNode, RayTree, Stop};
+use crate::view::{PointLight, View};
+use crate::whitted::Whitted;
+
+/// The recursion's per-ray context.
+pub(crate) struct Trace<'r> {
+    pub(crate) stats: &'r mut RenderStats,
+    pub(crate) tree: Option<&'r mut RayTree>,
+    /// The distributed tracer's sampler; `None` for Whitted's ideal rays.
+    pub(crate) dist: Option<&'r mut Dist>,
+}
+
+/// A direction in the cosⁿ lobe around the unit direction `ideal`.
+fn glossy(dist: &mut Dist, ideal: Vec3, gloss: f32, stats: &mut RenderStats) -> Vec3 {
+    stats.drawn.gloss += 1;
+    Frame::from_z(ideal).to_world(square_to_phong_lobe(dist.next_2d(), gloss))
+}
+
+impl Whitted {
+    #[allow(clippy::too_many_arguments)]
+    /// The radiance along `ray` (a ray of `kind` at `depth` with path weight `weight`),
+    /// recording into the tree when one is given. `parent` is the spawning node.
+    pub(crate) fn trace(
+        &self,
+        view: &View<'_>,
+        ray: &Ray,
+        depth: u32,
+        weight: Vec3,
+        kind: RayKind,
+        parent: Option<usize>,
+        cx: &mut Trace<'_>,
+    ) -> Vec3 {
+        let node = cx.tree.as_deref_mut().map(|t| {
+            t.nodes.push(RayNode {
+                kind,
+                depth,
+                parent,
+                origin: ray.origin,
+                direction: ray.direction,
+                hit: None,
+                object: None,
+                weight,
+                radiance: Vec3::ZERO,
+                contribution: Vec3::ZERO,
+                stop: Stop::Hit,
+            });
+            t.nodes.len() - 1
+        });
+        let Some(hit) = view.geometry.intersect(ray) else {
+            cx.stats.stops.no_hit += 1;
+            let background = view.scene.background();
+            self.finish(cx, node, None, None, background, weight, Stop::NoHit);
+            return background;
+        };
+        let prim = &view.primitives[hit.primitive as usize];
+        let material = *view.material(hit.primitive);
+        // A moving primitive is where it is at the ray's time.
+        let at = match view.motion.get(hit.primitive as usize) {
+            Some(&m) if m != Vec3::ZERO => prim.translated(ray.time * m).surface(ray, &hit),
+            _ => prim.surface(ray, &hit),
+        };
+        let d = ray.direction.normalize();
+        let front = at.normal.dot(d) < 0.0;
+        let n = if front { at.normal } else { -at.normal };
+        let mut radiance = if front { material.emission } else { Vec3::ZERO };
+        let ambient = match view.ambient {
+            Some(a) if material.diffuse != Vec3::ZERO => a.ambient(at.point, n, hit.primitive),
+            Some(_) => Vec3::ZERO,
+            None => view.scene.ambient(),
+        };
+        radiance += ambient * material.diffuse;
+
+        // The local model, at every light that is visible: point lights (and, for Whitted,
+        // area lights as points) by one shadow ray each, area lights of the distributed
+        // tracer by the direct-light estimator.
+        if material.diffuse != Vec3::ZERO || material.specular != Vec3::ZERO {
+            let sampled = cx.dist.is_some();
+            for light in &view.lights {
+                if sampled && matches!(light, PointLight::Area { .. }) {
+                    continue;
+                }
+                let to = light.position() - at.point;
+                let r2 = to.length_squared();
+                let l = to / r2.sqrt();
+                let cos = n.dot(l);
+                if cos.is_nan() || cos <= 0.0 {
+                    continue;
+                }
+                let shadow = match light {
+                    PointLight::Area { at: lat, .. } => at.spawn_between(lat),
+                    PointLight::Point { position, .. } => at.spawn_to(*position),
+                }
+                .with_time(ray.time);
+                cx.stats.rays.shadow += 1;
+                let blocked = view.geometry.occluded(&shadow);
+                let brdf = material.diffuse_brdf() + material.phong_brdf(reflect(-l, n).dot(-d));
+                let contribution = if blocked {
+                    Vec3::ZERO
+                } else {
+                    brdf * light.intensity(-l) * cos / r2
+                };
+                radiance += contribution;
+                if let Some(t) = cx.tree.as_deref_mut() {
+                    t.nodes.push(RayNode {
+                        kind: RayKind::Shadow,
+                        depth: depth + 1,
+                        parent: node,
+                        origin: shadow.origin,
+                        direction: shadow.direction,
+                        hit: Some(light.position()),
+                        object: None,
+                        weight,
+                        radiance: contribution,
+                        contribution: weight * contribution,
+                        stop: if blocked {
+                            Stop::Blocked
+                        } else {
+                            Stop::Visible
+                        },
+                    });
+                }
+            }
+            if let (Some(dist), Some(settings)) = (cx.dist.as_deref_mut(), view.dist.as_ref()) {
+                if !view.area.is_empty() {
+                    let shading = Shading {
+                        at: &at,
+                        normal: n,
+                        eye: d,
+                        material: &material,
+                        primitive: hit.primitive,
+                        time: ray.time,
+                        depth,
+                    };
+                    radiance += light::direct(
+                        &view.area,
+                        settings.direct,
+                        view.geometry,
+                        &shading,
+                        dist,
+                        cx.stats,
+                    );
+                }
+            }
+        }
+
+        // Reflection and refraction shares.
+        let mut kr = material.mirror;
+        let mut kt = material.transmission;
+        let mut refracted = None;
+        if kt != Vec3::ZERO {
+            let (eta_i, eta_t) = if front {
+                (1.0, material.ior)
+            } else {
+                (material.ior, 1.0)
+            };
+            match refract(d, n, eta_i / eta_t) {
+                None => {
+                    kr += kt;
+                    kt = Vec3::ZERO;
+                }
+                Some(dir) => {
+                    if self.fresnel {
+                        let f = fresnel_dielectric(-d.dot(n), eta_i, eta_t);
+                        kr += f * kt;
+                        kt *= 1.0 - f;
+                    }
+                    refracted = Some(dir);
+                }
+            }
+        }
+        for (k, dir, kind) in [
+            (kr, Some(reflect(d, n)), RayKind::Reflection),
+            (kt, refracted, RayKind::Refraction),
+        ] {
+            let Some(dir) = dir else { continue };
+            if k == Vec3::ZERO {
+                continue;
+            }
+            let dir = match cx.dist.as_deref_mut() {
+                Some(dist) if material.gloss > 0.0 => {
+                    let g = glossy(dist, dir, material.gloss, cx.stats);
+                    // Reflection leaves on the normal's side, refraction on the other.
+                    let outside = g.dot(n) > 0.0;
+                    if outside != (kind == RayKind::Reflection) {
+                        continue;
+                    }
+                    g
+                }
+                _ => dir,
+            };
+            let w = weight * k;
+            let stop = if depth + 1 > self.max_depth {
+                cx.stats.stops.max_depth += 1;
+                Some(Stop::MaxDepth)
+            } else if w.max_element() < self.min_weight {
+                cx.stats.stops.min_weight += 1;
+                Some(Stop::MinWeight)
+            } else {
+                None
+            };
+            if let Some(stop) = stop {
+                if let Some(t) = cx.tree.as_deref_mut() {
+                    t.nodes.push(RayNode {
+                        kind,
+                        depth: depth + 1,
+                        parent: node,
+                        origin: at.point,
+                        direction: dir,
+                        hit: None,
+                        object: None,
+                        weight: w,
+                        radiance: Vec3::ZERO,
+                        contribution: Vec3::ZERO,
+                        stop,
+                    });
+                }
+                continue;
+            }
+            match kind {
+                RayKind::Reflection => cx.stats.rays.reflection += 1,
+                _ => cx.stats.rays.refraction += 1,
+            }
+            let next = at.spawn(dir).with_time(ray.time);
+            radiance += k * self.trace(view, &next, depth + 1, w, kind, node, cx);
+        }
+        let object = view.object_name(hit.primitive).to_string();
+        self.finish(
+            cx,
+            node,
+            Some(at.point),
+            Some(object),
+            radiance,
+            weight,
+            Stop::Hit,
+        );
+        radiance
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    fn finish(
+        &self,
+        cx: &mut Trace<'_>,
+        node: Option<usize>,
+        hit: Option<Vec3>,
+        object: Option<String>,
+        radiance: Vec3,
+        weight: Vec3,
+        stop: Stop,
+    ) {
+        if let (Some(t), Some(i)) = (cx.tree.as_deref_mut(), node) {
+            let n = &mut t.nodes[i];
+            n.hit = hit;
+            n.object = object;
+            n.radiance = radiance;
+            n.contribution = weight * radiance;
+            n.stop = stop;
+        }
+    }
+}
