@@ -28,6 +28,15 @@ pub(crate) struct Shading<'a> {
     pub(crate) depth: u32,
 }
 
+/// BRDF samples join light samples for an emitter of solid angle Ω at a Phong lobe of
+/// exponent n where n Ω ≥ 8π. Sampling a cosⁿ lobe through the light (uniformly over Ω) has
+/// a relative variance of about n Ω/(4π) − 1 (the lobe's effective solid angle
+/// (∫cosⁿ)²/∫cos²ⁿ is ≈ 4π/n), so this is where it exceeds 1 and BRDF samples, which then
+/// mostly land on the light, win; below, the lobe is smooth over the light and the BRDF
+/// samples' hit-or-miss noise made multiple importance sampling worse than light samples
+/// alone (measured by `cargo bench --bench direct_light -- glossy`).
+const BRDF_PAYS: f32 = 8.0 * std::f32::consts::PI;
+
 /// The power heuristic's weight of a sample of the strategy with density `a` (times its
 /// sample count) against the other's `b`: a² / (a² + b²).
 fn power_heuristic(a: f32, b: f32) -> f32 {
@@ -57,6 +66,22 @@ struct Estimator<'a> {
 }
 
 impl Estimator<'_> {
+    /// Whether BRDF samples take part for emitter `j` (see [`BRDF_PAYS`]): always for BRDF
+    /// sampling alone; with multiple importance sampling, where the Phong lobe is narrow
+    /// against the light, n Ω_j(x) ≥ [`BRDF_PAYS`]. Elsewhere the light samples carry emitter
+    /// `j` alone (weight 1) and BRDF samples that find it are dropped (weight 0): a
+    /// deterministic choice per point and emitter, so the weights still add up to 1.
+    fn brdf_for(&self, j: u32) -> bool {
+        if self.n_brdf == 0 {
+            return false;
+        }
+        if self.n_light == 0 {
+            return true;
+        }
+        let e = &self.lights.emitters[j as usize];
+        self.s.material.shininess * e.solid_angle(&self.rx) >= BRDF_PAYS
+    }
+
     fn brdf(&self, l: Vec3) -> Vec3 {
         let m = self.s.material;
         m.diffuse_brdf() + m.phong_brdf(reflect(self.s.eye, self.s.normal).dot(l))
@@ -76,7 +101,7 @@ impl Estimator<'_> {
             return Vec3::ZERO;
         }
         let p_light = pmf * ls.pdf;
-        let w = if self.n_brdf > 0 {
+        let w = if self.brdf_for(j) {
             let p_brdf = self.lobes.pdf(ls.direction);
             power_heuristic(self.n_light as f32 * p_light, self.n_brdf as f32 * p_brdf)
         } else {
@@ -111,8 +136,9 @@ impl Estimator<'_> {
         let Some((j, _, y, ny)) = self.lights.intersect(&ray) else {
             return Vec3::ZERO;
         };
-        // The back of a light, or (by rounding) the light the point lies on.
-        if ny.dot(w_dir) >= 0.0 || Some(j) == self.exclude {
+        // The back of a light, or (by rounding) the light the point lies on, or a light that
+        // the light samples carry alone.
+        if ny.dot(w_dir) >= 0.0 || Some(j) == self.exclude || !self.brdf_for(j) {
             return Vec3::ZERO;
         }
         let e = &self.lights.emitters[j as usize];
@@ -172,15 +198,19 @@ pub(crate) fn direct(
     };
     let k = dist.light_samples;
     let phong = s.material.specular.max_element() > 0.0;
-    let (n_light, n_brdf) = match config.strategy {
-        Strategy::Light => (k, 0),
-        Strategy::Brdf => (0, k),
-        Strategy::Mis => (k, if phong { k } else { 0 }),
-    };
     let rx = Receiver {
         point: s.at.point,
         normal: s.normal,
         time: s.time,
+    };
+    // With multiple importance sampling, BRDF samples only where they can pay for some emitter
+    // (see [`BRDF_PAYS`]): not at a purely diffuse material (measured no better on the
+    // Cornell box), nor where every emitter is too small against the Phong lobe.
+    let pays = || s.material.shininess * lights.solid_angle_bound(&rx) >= BRDF_PAYS;
+    let (n_light, n_brdf) = match config.strategy {
+        Strategy::Light => (k, 0),
+        Strategy::Brdf => (0, k),
+        Strategy::Mis => (k, if phong && pays() { k } else { 0 }),
     };
     let exclude = lights.emitter_of(s.primitive);
     let est = Estimator {

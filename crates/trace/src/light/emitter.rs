@@ -214,34 +214,80 @@ impl Emitter {
         le * e.max(1e-4 * bound)
     }
 
+    /// The solid angle the emitter subtends from the receiver (sr; 0 from behind a planar one
+    /// or inside a sphere).
+    pub(crate) fn solid_angle(&self, rx: &Receiver) -> f32 {
+        let shift = rx.time * self.motion;
+        let p = rx.point;
+        match self.shape {
+            Shape::Sphere(s) => {
+                let d2 = (s.center + shift - p).length_squared();
+                let sin2 = s.radius * s.radius / d2;
+                if sin2 >= 1.0 {
+                    return 0.0;
+                }
+                2.0 * PI * sin2 / (1.0 + (1.0 - sin2).sqrt())
+            }
+            _ => {
+                let (v, k) = self.polygon(shift);
+                let tri = triangle_solid_angle(p, v[0], v[1], v[2]);
+                if k == 4 {
+                    tri + triangle_solid_angle(p, v[0], v[2], v[3])
+                } else {
+                    tri
+                }
+            }
+        }
+    }
+
     /// Which map applies at the receiver, with the emitter shifted to the receiver's instant.
     fn map(&self, rx: &Receiver, mode: EmitterSampling, shift: Vec3) -> Map {
         let p = rx.point;
-        match self.shape {
-            Shape::Sphere(_) => Map::Cone,
-            _ if mode == EmitterSampling::Area => Map::Area,
-            Shape::Triangle(t) => {
-                let (v0, v1, v2) = (t.v0 + shift, t.v1 + shift, t.v2 + shift);
-                let omega = triangle_solid_angle(p, v0, v1, v2);
-                if omega > SphericalTriangle::MAX_SOLID_ANGLE {
-                    Map::Cosine
-                } else if omega < SphericalTriangle::MIN_SOLID_ANGLE {
-                    Map::Area
-                } else {
-                    SphericalTriangle::new(p, v0, v1, v2).map_or(Map::Area, Map::Triangle)
-                }
+        if let Shape::Sphere(_) = self.shape {
+            return Map::Cone;
+        }
+        if mode == EmitterSampling::Area {
+            return Map::Area;
+        }
+        let (min, max) = match self.shape {
+            Shape::Triangle(_) => (
+                SphericalTriangle::MIN_SOLID_ANGLE,
+                SphericalTriangle::MAX_SOLID_ANGLE,
+            ),
+            _ => (
+                SphericalRectangle::MIN_SOLID_ANGLE,
+                SphericalRectangle::MAX_SOLID_ANGLE,
+            ),
+        };
+        // Bounds first: with h the distance to the plane and r the farthest vertex,
+        // A h/r³ ≤ Ω ≤ A/h², which settle most points without the exact Ω.
+        let (v, k) = self.polygon(shift);
+        let h = self.normal.dot(p - v[0]);
+        let r2 = v[..k]
+            .iter()
+            .map(|q| (*q - p).length_squared())
+            .fold(0.0, f32::max);
+        let (lower, upper) = (self.area * h / (r2 * r2.sqrt()), self.area / (h * h));
+        let spherical = if lower >= min && upper <= max {
+            true
+        } else {
+            let omega = self.solid_angle(rx);
+            if omega > max {
+                return Map::Cosine;
             }
-            Shape::Rectangle {
-                corner,
-                edge0,
-                edge1,
-            } => match SphericalRectangle::new(p, corner + shift, edge0, edge1) {
-                Some(r) if r.solid_angle() > SphericalRectangle::MAX_SOLID_ANGLE => Map::Cosine,
-                Some(r) if r.solid_angle() >= SphericalRectangle::MIN_SOLID_ANGLE => {
-                    Map::Rectangle(r)
-                }
-                _ => Map::Area,
-            },
+            omega >= min
+        };
+        if !spherical {
+            return Map::Area;
+        }
+        match self.shape {
+            Shape::Triangle(_) => {
+                SphericalTriangle::new(p, v[0], v[1], v[2]).map_or(Map::Area, Map::Triangle)
+            }
+            Shape::Rectangle { edge0, edge1, .. } => {
+                SphericalRectangle::new(p, v[0], edge0, edge1).map_or(Map::Area, Map::Rectangle)
+            }
+            Shape::Sphere(_) => unreachable!("spheres take the cone"),
         }
     }
 

@@ -242,8 +242,11 @@ impl Lights {
         rx: Receiver,
         exclude: Option<u32>,
     ) -> Selector<'_> {
+        // One emitter: always it (a sample that cannot light the point contributes 0).
         let root = match selection {
-            LightSelection::Tree => self.tree.root_weights(&self.emitters, &rx, exclude),
+            LightSelection::Tree if self.emitters.len() > 1 => {
+                self.tree.root_weights(&self.emitters, &rx, exclude)
+            }
             _ => None,
         };
         Selector {
@@ -259,6 +262,19 @@ impl Lights {
     fn power_share(&self, j: u32) -> f32 {
         let j = j as usize;
         self.power_cdf[j] - if j == 0 { 0.0 } else { self.power_cdf[j - 1] }
+    }
+
+    /// An upper bound of the solid angle any one emitter subtends from the receiver: exact
+    /// for a handful of emitters, the light tree's root sphere's for more.
+    pub(crate) fn solid_angle_bound(&self, rx: &Receiver) -> f32 {
+        if self.emitters.len() <= tree::LEAF_SIZE {
+            self.emitters
+                .iter()
+                .map(|e| e.solid_angle(rx))
+                .fold(0.0, f32::max)
+        } else {
+            self.tree.solid_angle_bound(rx.point)
+        }
     }
 
     /// The nearest emitter along `ray`: `(emitter, t, point, normal)`.
@@ -281,6 +297,9 @@ pub(crate) struct Selector<'a> {
 impl Selector<'_> {
     /// Whether a light sample needs its 1-D number: not when only one emitter can be chosen.
     pub(crate) fn chooses(&self) -> bool {
+        if self.lights.emitters.len() == 1 {
+            return false;
+        }
         match (self.selection, &self.root) {
             (LightSelection::All, _) => false,
             (LightSelection::Tree, Some(w)) => w.choices() > 1,
@@ -292,6 +311,9 @@ impl Selector<'_> {
     /// [`LightSelection::All`], which samples each).
     pub(crate) fn select(&self, u: f32) -> Option<(u32, f32)> {
         let l = self.lights;
+        if l.emitters.len() == 1 && self.selection != LightSelection::All {
+            return (self.exclude != Some(0)).then_some((0, 1.0));
+        }
         match self.selection {
             LightSelection::Tree => {
                 l.tree
@@ -328,6 +350,9 @@ impl Selector<'_> {
         let l = self.lights;
         if Some(j) == self.exclude {
             return 0.0;
+        }
+        if l.emitters.len() == 1 && self.selection != LightSelection::All {
+            return 1.0;
         }
         match self.selection {
             LightSelection::Tree => {

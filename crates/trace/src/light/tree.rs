@@ -3,21 +3,23 @@
 //! and Kulla, "Importance Sampling of Many Lights with Adaptive Tree Splitting" (HPG 2018),
 //! as in pbrt-v4's `BVHLightSampler` (§12.6.3).
 //!
-//! Each node bounds its emitters' positions (a box), emission directions (a cone of normals,
-//! axis w and half-angle θ_o; Lambertian emitters spread over θ_e = π/2 beyond it) and power
-//! Φ. Seen from a receiver x with normal n, with θ_b the half-angle of the node's bounding
-//! sphere, θ_w the angle between w and the direction from the node to x, and θ_i the angle
-//! between n and the direction to the node, the importance
+//! Each node bounds its emitters' positions (a box, and its bounding sphere of radius r),
+//! emission directions (a cone of normals, axis w and half-angle θ_o; Lambertian emitters
+//! spread over θ_e = π/2 beyond it) and power P = Σ L̄_e A (Φ/π, on the scale of an
+//! irradiance). Seen from a receiver x at distance d > r with normal n, with θ_b the
+//! half-angle the sphere subtends, θ_w the angle between w and the direction from the node to
+//! x, and θ_i the angle between n and the direction to the node, the importance
 //!
 //! ```text
-//! I = Φ / max(d², r²) · cos θ′ · cos θ′ᵢ,   θ′ = max(0, θ_w − θ_o − θ_b),  θ′ᵢ = max(0, θ_i − θ_b)
+//! I = P / d² · cos θ′ · cos θ′ᵢ,   θ′ = max(0, θ_w − θ_o − θ_b),  θ′ᵢ = max(0, θ_i − θ_b)
 //! ```
 //!
-//! (0 where θ′ ≥ θ_o + θ_e or θ′ᵢ ≥ π/2: no emitter of the node can reach x's lit side) bounds
-//! what the node can send. From the root, a child is chosen with probability I_child /
-//! (I_left + I_right), the number u rescaled for the next choice; in a leaf (up to
-//! [`LEAF_SIZE`] emitters) an emitter is chosen in proportion to its exact unoccluded
-//! irradiance at x ([`Emitter::importance`]). The probability of an emitter is the product of
+//! (0 where θ′ ≥ θ_e or θ′ᵢ ≥ π/2: no emitter of the node can reach x's lit side; P/r² for x
+//! inside the sphere) bounds what the node can send. From the root, a child is chosen with
+//! probability I_child / (I_left + I_right), the number u rescaled for the next choice; in a
+//! leaf (up to [`LEAF_SIZE`] emitters at the root, half as many below) an emitter is chosen
+//! in proportion to its exact unoccluded irradiance at x ([`Emitter::importance`]), so a
+//! scene of a handful of lights is sampled in proportion to what each sends. The probability of an emitter is the product of
 //! the choices on its path, so [`LightTree::pmf`] recomputes it for a direction that a BRDF
 //! sample found. The emitter that x lies on is given importance 0: a planar emitter cannot
 //! light its own points.
@@ -34,7 +36,8 @@ use strahl_sampling::warp::angle_between;
 
 use super::emitter::{Emitter, Receiver};
 
-/// The most emitters in a leaf; within it the choice follows each one's exact irradiance.
+/// The most emitters in the root when it is a leaf (half as many in deeper leaves); within a
+/// leaf the choice follows each one's exact irradiance.
 pub(crate) const LEAF_SIZE: usize = 8;
 
 /// The depth below which the build halves lists instead of searching splits.
@@ -104,8 +107,14 @@ enum Kind {
 #[derive(Clone, Copy, Debug)]
 struct Node {
     bounds: Aabb,
+    /// The centre and squared radius of the bounding sphere of `bounds`.
+    centre: Vec3,
+    r2: f32,
     power: f32,
     cone: Cone,
+    /// cos θ_o and sin θ_o of the cone.
+    cos_o: f32,
+    sin_o: f32,
     kind: Kind,
 }
 
@@ -202,13 +211,21 @@ impl LightTree {
             .expect("a non-empty cluster");
         let index = self.nodes.len() as u32;
         self.parent.push(parent);
+        let (sin_o, cos_o) = cluster.cone.theta.sin_cos();
         self.nodes.push(Node {
             bounds: cluster.bounds,
+            centre: cluster.bounds.center(),
+            r2: 0.25 * cluster.bounds.extent().length_squared(),
             power: cluster.power,
             cone: cluster.cone,
+            cos_o,
+            sin_o,
             kind: Kind::Leaf { first, count: 0 },
         });
-        let split = if ids.len() <= LEAF_SIZE {
+        // A handful of emitters share one leaf at the root (each chosen exactly); below,
+        // leaves are smaller, so that a light sample evaluates few exact importances.
+        let leaf_size = if index == 0 { LEAF_SIZE } else { LEAF_SIZE / 2 };
+        let split = if ids.len() <= leaf_size {
             None
         } else {
             Some(Self::split(emitters, ids, depth < MAX_SAOH_DEPTH))
@@ -290,31 +307,56 @@ impl LightTree {
         ids.len() / 2
     }
 
-    /// The importance of node `i` seen from the receiver (see the module docs).
+    /// The importance of node `i` seen from the receiver (see the module docs), with the
+    /// angle arithmetic on cosines and sines (pbrt-v4's `cosSubClamped`): no trigonometric
+    /// function.
     fn importance(&self, i: u32, rx: &Receiver) -> f32 {
         let node = &self.nodes[i as usize];
-        let centre = node.bounds.center();
-        let r2 = 0.25 * node.bounds.extent().length_squared();
-        let to_x = rx.point - centre;
+        let to_x = rx.point - node.centre;
         let d2 = to_x.length_squared();
-        let theta_b = if d2 <= r2 {
-            PI
-        } else {
-            (r2 / d2).sqrt().min(1.0).asin()
+        if d2 <= node.r2 {
+            // Inside the bounding sphere every direction may carry light.
+            return node.power / node.r2.max(f32::MIN_POSITIVE);
+        }
+        let sin2_b = node.r2 / d2;
+        let (sin_b, cos_b) = (sin2_b.sqrt(), (1.0 - sin2_b).sqrt());
+        // cos(max(0, a − b)) from the cosines and sines of a and b.
+        let sub = |cos_a: f32, sin_a: f32, cos_b: f32, sin_b: f32| {
+            if cos_a > cos_b {
+                (1.0, 0.0)
+            } else {
+                (cos_a * cos_b + sin_a * sin_b, sin_a * cos_b - cos_a * sin_b)
+            }
         };
-        let Some(wi) = to_x.try_normalize() else {
-            return node.power / r2.max(f32::MIN_POSITIVE);
-        };
-        let theta_w = angle_between(node.cone.axis, wi);
-        let theta = (theta_w - node.cone.theta - theta_b).max(0.0);
-        if theta >= FRAC_PI_2 {
+        let wi = to_x / d2.sqrt();
+        let cos_w = node.cone.axis.dot(wi);
+        let sin_w = (1.0 - cos_w * cos_w).max(0.0).sqrt();
+        let (cos_x, sin_x) = sub(cos_w, sin_w, node.cos_o, node.sin_o);
+        let (cos_p, _) = sub(cos_x, sin_x, cos_b, sin_b);
+        if cos_p <= 0.0 {
             return 0.0;
         }
-        let theta_i = (angle_between(rx.normal, -wi) - theta_b).max(0.0);
-        if theta_i >= FRAC_PI_2 {
+        let cos_i = -rx.normal.dot(wi);
+        let sin_i = (1.0 - cos_i * cos_i).max(0.0).sqrt();
+        let (cos_pi, _) = sub(cos_i, sin_i, cos_b, sin_b);
+        if cos_pi <= 0.0 {
             return 0.0;
         }
-        node.power * theta.cos() * theta_i.cos() / d2.max(r2).max(f32::MIN_POSITIVE)
+        node.power * cos_p * cos_pi / d2
+    }
+
+    /// An upper bound of the solid angle that any one emitter subtends from `p`: the root's
+    /// bounding sphere's (2π from inside it).
+    pub(crate) fn solid_angle_bound(&self, p: Vec3) -> f32 {
+        let Some(root) = self.nodes.first() else {
+            return 0.0;
+        };
+        let d2 = (p - root.centre).length_squared();
+        if d2 <= root.r2 {
+            return 2.0 * PI;
+        }
+        let sin2 = root.r2 / d2;
+        2.0 * PI * sin2 / (1.0 + (1.0 - sin2).sqrt())
     }
 
     /// The importances of the members of leaf `node` (0 for the excluded one) and their sum.
@@ -361,24 +403,6 @@ impl LightTree {
         }
     }
 
-    /// The importance of child `node` seen from the receiver (a leaf's exact sum, with its
-    /// weights; an inner node's bound).
-    fn child(
-        &self,
-        emitters: &[Emitter],
-        node: u32,
-        rx: &Receiver,
-        exclude: Option<u32>,
-    ) -> (f32, Option<Weights>) {
-        match self.nodes[node as usize].kind {
-            Kind::Leaf { .. } => {
-                let w = self.leaf_weights(emitters, node, rx, exclude);
-                (w.total, Some(w))
-            }
-            Kind::Inner { .. } => (self.importance(node, rx), None),
-        }
-    }
-
     /// Chooses an emitter for the receiver with the number u ∈ [0, 1): `(emitter,
     /// probability)`, or `None` if no emitter can light it. `exclude` is the emitter the
     /// receiver lies on; `root`, [`LightTree::root_weights`].
@@ -392,10 +416,8 @@ impl LightTree {
     ) -> Option<(u32, f32)> {
         let mut node = 0u32;
         let mut pmf = 1.0f32;
-        let mut leaf = root.copied();
         while let Kind::Inner { left, right } = self.nodes.get(node as usize)?.kind {
-            let (il, wl) = self.child(emitters, left, rx, exclude);
-            let (ir, wr) = self.child(emitters, right, rx, exclude);
+            let (il, ir) = (self.importance(left, rx), self.importance(right, rx));
             let total = il + ir;
             if !positive(total) {
                 return None;
@@ -404,16 +426,19 @@ impl LightTree {
             if u < pl {
                 u = (u / pl).min(ONE_MINUS_EPSILON);
                 pmf *= pl;
-                (node, leaf) = (left, wl);
+                node = left;
             } else {
                 // ir/total, not 1 − pl, which cancels when the left child dominates.
                 let pr = ir / total;
                 u = ((u - pl) / pr).min(ONE_MINUS_EPSILON);
                 pmf *= pr;
-                (node, leaf) = (right, wr);
+                node = right;
             }
         }
-        let w = leaf.unwrap_or_else(|| self.leaf_weights(emitters, node, rx, exclude));
+        let w = match root {
+            Some(r) if node == 0 => *r,
+            _ => self.leaf_weights(emitters, node, rx, exclude),
+        };
         if !positive(w.total) {
             return None;
         }
@@ -464,16 +489,15 @@ impl LightTree {
             return 0.0;
         }
         let mut pmf = w.weights[k] / w.total;
-        let (mut node, mut mine) = (leaf, w.total);
+        let mut node = leaf;
         while node != 0 {
             let parent = self.parent[node as usize];
             let Kind::Inner { left, right } = self.nodes[parent as usize].kind else {
                 unreachable!("a parent is an inner node")
             };
-            let sibling = if node == left { right } else { left };
-            let (other, _) = self.child(emitters, sibling, rx, exclude);
-            pmf *= mine / (mine + other);
-            mine = self.importance(parent, rx);
+            let (il, ir) = (self.importance(left, rx), self.importance(right, rx));
+            let mine = if node == left { il } else { ir };
+            pmf *= mine / (il + ir);
             node = parent;
         }
         pmf
