@@ -8,9 +8,12 @@
 //! (radiosity + ray tracing).
 //!
 //! The goals of the issue, at 64 spp and 64 × 64: every pixel within 3 % of the truth, the RMS
-//! of the per-pixel relative error at most 0.7 %, the image mean within 0.1 % — and, as a test
-//! of unbiasedness, within 4 standard errors of the truth (the pixels' estimates are
-//! independent, so the mean's standard error is the RMS over √pixels).
+//! of the per-pixel relative error at most 0.7 %, the image mean within 0.1 % — and, for the
+//! distributed tracer, as a test of unbiasedness, within 4 standard errors of the truth (the
+//! pixels' estimates are independent, so the mean's standard error is the RMS over √pixels).
+//! Radiosity + ray tracing also carries the radiosity solution's own error (Gauss–Seidel to a
+//! relative residual of 10⁻⁴, ray-cast form factors), a few 10⁻⁵ of the mean, which is not
+//! noise: there only the goals are tested.
 
 use std::path::Path;
 
@@ -55,7 +58,7 @@ fn errors(film: &Film, truth: f64) -> (f64, f64, f64, f64) {
     (worst, rms, mean, rms / (n / 3.0).sqrt())
 }
 
-fn check(what: &str, film: &Film, truth: f64) {
+fn check(what: &str, film: &Film, truth: f64, unbiased: bool) {
     let (worst, rms, mean, se) = errors(film, truth);
     eprintln!(
         "{what}: worst pixel {:.2} %, RMS {:.3} %, mean {:+.4} % (standard error {:.4} %)",
@@ -67,10 +70,12 @@ fn check(what: &str, film: &Film, truth: f64) {
     assert!(worst <= 0.03, "{what}: worst pixel {worst}");
     assert!(rms <= 0.007, "{what}: RMS {rms}");
     assert!(mean.abs() <= 0.001, "{what}: mean {mean}");
-    assert!(
-        mean.abs() <= 4.0 * se,
-        "{what}: mean {mean}, standard error {se}"
-    );
+    if unbiased {
+        assert!(
+            mean.abs() <= 4.0 * se,
+            "{what}: mean {mean}, standard error {se}"
+        );
+    }
 }
 
 #[test]
@@ -83,7 +88,10 @@ fn distributed_furnace_is_one_bounce_without_fireflies() {
     let m = render.stats.drawn.light_methods;
     assert_eq!((m.area, m.spherical_triangle, m.cosine), (0, 0, 0));
     assert_eq!(render.stats.drawn.no_light, 0);
-    check("distributed, 64 spp", &render.film, 1.5);
+    // The lights cover every point's whole hemisphere: multiple importance sampling adds a
+    // cosine-lobe BRDF sample to each light sample.
+    assert_eq!(render.stats.drawn.brdf, render.stats.drawn.light);
+    check("distributed, 64 spp", &render.film, 1.5, true);
 }
 
 #[test]
@@ -102,5 +110,6 @@ fn radiosity_trace_furnace_is_every_bounce_without_fireflies() {
         "radiosity + ray tracing, 64 spp",
         &combined.render.film,
         2.0,
+        false,
     );
 }

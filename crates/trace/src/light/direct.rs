@@ -3,7 +3,7 @@
 
 use super::positive;
 use glam::Vec3;
-use strahl_geometry::{Intersect, SurfacePoint};
+use strahl_geometry::{Intersect, Ray, SurfacePoint};
 use strahl_scene::Material;
 
 use super::brdf::Lobes;
@@ -63,19 +63,22 @@ struct Estimator<'a> {
     /// Light and BRDF samples per shading point.
     n_light: u32,
     n_brdf: u32,
+    /// The lights cover half the receiver's cosine-weighted hemisphere or more.
+    covered: bool,
 }
 
 impl Estimator<'_> {
     /// Whether BRDF samples take part for emitter `j` (see [`BRDF_PAYS`]): always for BRDF
-    /// sampling alone; with multiple importance sampling, where the Phong lobe is narrow
-    /// against the light, n Ω_j(x) ≥ [`BRDF_PAYS`]. Elsewhere the light samples carry emitter
+    /// sampling alone; with multiple importance sampling, where the lights cover half the
+    /// cosine-weighted hemisphere or more (then for every emitter), or where the Phong lobe is
+    /// narrow against the light, n Ω_j(x) ≥ [`BRDF_PAYS`]. Elsewhere the light samples carry emitter
     /// `j` alone (weight 1) and BRDF samples that find it are dropped (weight 0): a
     /// deterministic choice per point and emitter, so the weights still add up to 1.
     fn brdf_for(&self, j: u32) -> bool {
         if self.n_brdf == 0 {
             return false;
         }
-        if self.n_light == 0 {
+        if self.n_light == 0 || self.covered {
             return true;
         }
         let e = &self.lights.emitters[j as usize];
@@ -132,13 +135,17 @@ impl Estimator<'_> {
         if cos <= 0.0 || !positive(p_brdf) {
             return Vec3::ZERO;
         }
-        let ray = self.s.at.spawn(w_dir).with_time(self.s.time);
-        let Some((j, _, y, ny)) = self.lights.intersect(&ray) else {
+        // From the point itself, not offset: the direction and the light point then agree
+        // with the ones the light samples' density is a function of (an offset origin shifts
+        // the light's image near an edge, and the weights would no longer add up to 1 there).
+        // Only the lights are tested, and the one the point lies on is skipped; the shadow ray
+        // below is offset as usual.
+        let ray = Ray::new(self.s.at.point, w_dir).with_time(self.s.time);
+        let Some((j, _, y, ny)) = self.lights.intersect(&ray, self.exclude) else {
             return Vec3::ZERO;
         };
-        // The back of a light, or (by rounding) the light the point lies on, or a light that
-        // the light samples carry alone.
-        if ny.dot(w_dir) >= 0.0 || Some(j) == self.exclude || !self.brdf_for(j) {
+        // The back of a light, or a light that the light samples carry alone.
+        if ny.dot(w_dir) >= 0.0 || !self.brdf_for(j) {
             return Vec3::ZERO;
         }
         let e = &self.lights.emitters[j as usize];
@@ -203,16 +210,23 @@ pub(crate) fn direct(
         normal: s.normal,
         time: s.time,
     };
-    // With multiple importance sampling, BRDF samples only where they can pay for some emitter
-    // (see [`BRDF_PAYS`]): not at a purely diffuse material (measured no better on the
-    // Cornell box), nor where every emitter is too small against the Phong lobe.
+    let exclude = lights.emitter_of(s.primitive);
+    let selector = lights.selector(config.selection, rx, exclude);
+    // With multiple importance sampling, BRDF samples only where they pay for some emitter:
+    // where the lights cover half the cosine-weighted hemisphere (a room of lights: cosine
+    // samples then mostly find one, and the estimate is nearly exact; the furnace's MSE × time
+    // is 4× lower with them), or where the Phong lobe is narrow against a light (see
+    // [`BRDF_PAYS`]). Not at a diffuse point under a small light (the Cornell box: no lower
+    // error, a quarter more time).
+    let covered = config.strategy == Strategy::Mis
+        && s.material.diffuse.max_element() > 0.0
+        && lights.coverage(&rx, &selector) >= 0.5;
     let pays = || s.material.shininess * lights.solid_angle_bound(&rx) >= BRDF_PAYS;
     let (n_light, n_brdf) = match config.strategy {
         Strategy::Light => (k, 0),
         Strategy::Brdf => (0, k),
-        Strategy::Mis => (k, if phong && pays() { k } else { 0 }),
+        Strategy::Mis => (k, if covered || (phong && pays()) { k } else { 0 }),
     };
-    let exclude = lights.emitter_of(s.primitive);
     let est = Estimator {
         lights,
         config,
@@ -221,9 +235,10 @@ pub(crate) fn direct(
         rx,
         lobes,
         exclude,
-        selector: lights.selector(config.selection, rx, exclude),
+        selector,
         n_light,
         n_brdf,
+        covered,
     };
     let mut sum = Vec3::ZERO;
     if n_light > 0 {

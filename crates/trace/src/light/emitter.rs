@@ -240,6 +240,21 @@ impl Emitter {
         }
     }
 
+    /// A cheap upper bound of [`Emitter::solid_angle`]: min(2π, A/h²) with h the distance to
+    /// a planar emitter's plane (0 from behind it), the exact cone for a sphere.
+    pub(crate) fn solid_angle_upper(&self, rx: &Receiver) -> f32 {
+        if let Shape::Sphere(_) = self.shape {
+            return self.solid_angle(rx);
+        }
+        let (v, _) = self.polygon(rx.time * self.motion);
+        let h = self.normal.dot(rx.point - v[0]);
+        if h > 0.0 {
+            (self.area / (h * h)).min(2.0 * PI)
+        } else {
+            0.0
+        }
+    }
+
     /// Which map applies at the receiver, with the emitter shifted to the receiver's instant.
     fn map(&self, rx: &Receiver, mode: EmitterSampling, shift: Vec3) -> Map {
         let p = rx.point;

@@ -277,9 +277,42 @@ impl Lights {
         }
     }
 
-    /// The nearest emitter along `ray`: `(emitter, t, point, normal)`.
-    pub(crate) fn intersect(&self, ray: &Ray) -> Option<(u32, f32, Vec3, Vec3)> {
-        self.tree.intersect(&self.emitters, ray)
+    /// The share of a diffuse receiver's cosine-weighted hemisphere that the emitters cover,
+    /// unoccluded: F = (1/π) Σⱼ ∫ cos θ dω over the emitters that can light it (the form
+    /// factor to them), exact for a handful of emitters (Lambert's formula, or the selector's
+    /// weights when it has them); 0 for more, and no more than a cheap bound says
+    /// (Σ min(2π, A/h²)/π with h the distance to an emitter's plane).
+    pub(crate) fn coverage(&self, rx: &Receiver, selector: &Selector<'_>) -> f32 {
+        if self.emitters.len() > tree::LEAF_SIZE {
+            return 0.0;
+        }
+        let bound: f32 = self.emitters.iter().map(|e| e.solid_angle_upper(rx)).sum();
+        if bound < std::f32::consts::FRAC_PI_2 {
+            return bound / std::f32::consts::PI;
+        }
+        let share = |j: usize, importance: f32| {
+            importance / (std::f32::consts::PI * emitter::mean(self.emitters[j].radiance))
+        };
+        match &selector.root {
+            Some(w) => w.weights()[..self.emitters.len()]
+                .iter()
+                .enumerate()
+                .map(|(j, &i)| share(j, i))
+                .sum(),
+            None => (0..self.emitters.len())
+                .filter(|&j| Some(j as u32) != selector.exclude)
+                .map(|j| share(j, self.emitters[j].importance(rx)))
+                .sum(),
+        }
+    }
+
+    /// The nearest emitter other than `exclude` along `ray`: `(emitter, t, point, normal)`.
+    pub(crate) fn intersect(
+        &self,
+        ray: &Ray,
+        exclude: Option<u32>,
+    ) -> Option<(u32, f32, Vec3, Vec3)> {
+        self.tree.intersect(&self.emitters, ray, exclude)
     }
 }
 

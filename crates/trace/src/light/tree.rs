@@ -54,6 +54,11 @@ pub(crate) struct Weights {
 }
 
 impl Weights {
+    /// The weights, in the root leaf's order (the emitters' order when it is the root).
+    pub(crate) fn weights(&self) -> &[f32] {
+        &self.weights
+    }
+
     /// How many members can be chosen.
     pub(crate) fn choices(&self) -> usize {
         self.weights.iter().filter(|&&w| w > 0.0).count()
@@ -503,11 +508,13 @@ impl LightTree {
         pmf
     }
 
-    /// The nearest emitter that `ray` meets within its range: `(emitter, t, point, normal)`.
+    /// The nearest emitter other than `exclude` that `ray` meets within its range:
+    /// `(emitter, t, point, normal)`.
     pub(crate) fn intersect(
         &self,
         emitters: &[Emitter],
         ray: &Ray,
+        exclude: Option<u32>,
     ) -> Option<(u32, f32, Vec3, Vec3)> {
         if self.nodes.is_empty() {
             return None;
@@ -536,6 +543,9 @@ impl LightTree {
                 }
                 Kind::Leaf { first, count } => {
                     for &j in &self.order[first as usize..(first + count) as usize] {
+                        if Some(j) == exclude {
+                            continue;
+                        }
                         let r = ray.with_range(ray.t_min, t_max);
                         if let Some((t, y, n)) = emitters[j as usize].intersect(&r) {
                             t_max = t;
