@@ -2,17 +2,18 @@
 //! (SIGGRAPH 1984). Ideal reflection and refraction look unreal; the rays are distributed over
 //! the dimensions that blur, and averaged:
 //!
-//! - **soft shadows:** each shading point sends `light_samples` shadow rays to points on each
-//!   area light, stratified over the light (a `strata(K)` grid of the unit square, jittered,
-//!   mapped by area onto its triangles; spheres by the solid angle they subtend). The estimator
-//!   is radiometric, the direct illumination
+//! - **soft shadows:** each shading point estimates the direct light of the area lights by
+//!   `light_samples` light samples (each choosing one emitter through the light tree, and a
+//!   point on it uniformly in solid angle, warped by the cosine at the point), combined by
+//!   multiple importance sampling with as many BRDF samples where those pay; see
+//!   [`DirectLight`] for the estimator, its settings and the papers. The estimate is of the
+//!   radiometric direct illumination
 //!
 //!   ```text
-//!   L_d = ∫_A f(x, ω_y) L_e(y) V(x, y) cos θ_x cos θ_y / |x − y|² dA_y
-//!       ≈ (A / K) Σ_k f L_e V cos θ_x cos θ_y / r²          (uniform by area, pdf 1/A)
+//!   L_d = ∫ f(x, ω) L_e V cos θ_x dω = ∫_A f L_e V cos θ_x cos θ_y / |x − y|² dA_y,
 //!   ```
 //!
-//!   so a diffuse scene under an area light converges to the exact direct illumination;
+//!   unbiased, with bounded weights next to a light (where sampling by area, 1/r², is not);
 //! - **glossy reflection and refraction:** materials with `gloss` n > 0 reflect and refract
 //!   one ray per hit into a cosⁿ lobe around the ideal direction (density (n + 1)/(2π) cosⁿ,
 //!   so the estimate of `k ∫ p(ω) L(ω) dω` is `k L(ω_sampled)`); a sampled direction on the
@@ -21,12 +22,13 @@
 //! - **motion blur:** one instant of the shutter per pixel sample, when something moves and the
 //!   shutter is open over an interval.
 //!
-//! Each pixel sample draws its numbers from its own [`PixelSampler`] (pixel, sample index,
-//! seed): dimensions 0–1 the lens, 2 the time, then one 2-D point per light sample and per
-//! glossy bounce, in the order the recursion needs them. Nothing is drawn that a scene does not
-//! need: without an aperture no lens samples, without motion no time samples, without gloss
-//! only ideal rays, with point lights only one shadow ray per light; without any of these the
-//! render is the Whitted render, bit for bit.
+//! Each pixel sample draws its numbers from its own `PixelSampler` (pixel, sample index,
+//! seed): dimensions 0–1 the lens, 2 the time, then the numbers of each light sample, BRDF
+//! sample and glossy bounce, in the order the recursion needs them. Nothing is drawn that a
+//! scene does not need: without an aperture no lens samples, without motion no time samples,
+//! without gloss only ideal rays, with point lights only one shadow ray per light, without a
+//! Phong lobe or large lights no BRDF samples, with one area light no choice among lights;
+//! without any of these the render is the Whitted render, bit for bit.
 
 use strahl_geometry::Intersect;
 use strahl_sampling::Pattern;
@@ -37,7 +39,9 @@ use crate::render::{Cancelled, Control, Render};
 use crate::view::DistSettings;
 use crate::whitted::Whitted;
 
-/// The distributed ray tracer: Whitted's recursion with the blurring dimensions sampled.
+/// The distributed ray tracer (Cook, Porter and Carpenter 1984): Whitted's recursion with the
+/// blurring dimensions sampled — soft shadows (the direct light of area lights, see
+/// [`DirectLight`]), glossy reflection and refraction, depth of field, motion blur.
 ///
 /// ```
 /// use strahl_geometry::PrimitiveList;

@@ -7,7 +7,12 @@
 //!   supersampling;
 //! - [`Distributed`]: distributed ray tracing (Cook, Porter and Carpenter 1984): glossy
 //!   reflection and refraction, soft shadows from area lights, depth of field, motion blur;
-//! - [`Render`], [`RenderStats`]: the film and what it took (rays by kind, stop reasons, time);
+//! - [`DirectLight`]: how it estimates the direct light of area lights — light samples
+//!   through a light tree and uniform in solid angle (spherical triangles and rectangles,
+//!   cosine-warped), BRDF samples, multiple importance sampling ([`Strategy`],
+//!   [`LightSelection`], [`EmitterSampling`]);
+//! - [`Render`], [`RenderStats`]: the film and what it took (rays by kind, stop reasons,
+//!   samples drawn by kind and method ([`SampleCounts`], [`LightMethods`]), time);
 //! - [`RayTree`]: every ray of one pixel sample, as JSON or OBJ lines;
 //! - [`Control`]: progress callback and cancellation; the library never prints;
 //! - [`optics`]: reflection, refraction and the Fresnel equations.

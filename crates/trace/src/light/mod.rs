@@ -1,45 +1,18 @@
-//! Direct light from area lights for the distributed tracer: the emitter table, how a shadow
-//! sample chooses an emitter and a point on it, BRDF samples that find emitters, and their
-//! combination by multiple importance sampling.
-//!
-//! At a shading point x with normal n, the direct light is
-//!
-//! ```text
-//! L_d(x, ω_o) = Σ_emitters ∫ f(ω_o, ω) L_e V cos θ_x dω,   f = ρ/π + kₛ (n + 2)/(2π) cosⁿ α.
-//! ```
-//!
-//! Two strategies sample ω:
-//!
-//! - **light sampling**: an emitter j chosen with probability P(j | x) ([`LightSelection`]),
-//!   then a direction toward it with density p_j(ω) ([`EmitterSampling`]: by area, uniform in
-//!   solid angle (Arvo 1995; Ureña, Fajardo and King 2013), or in solid angle warped by the
-//!   cosine at x); density p_L(ω) = P(j | x) p_j(ω);
-//! - **BRDF sampling**: ω from the lobes of f cos θ (cosine for ρ, the normalised Phong lobe
-//!   around the mirror direction for kₛ, chosen by their albedos), density p_B(ω); the ray
-//!   finds the nearest emitter through the light tree's boxes, then one shadow ray checks
-//!   that nothing is in between.
-//!
-//! With K light samples and B BRDF samples the estimator (Veach and Guibas, "Optimally
-//! Combining Sampling Techniques for Monte Carlo Rendering", SIGGRAPH 1995) is
-//!
-//! ```text
-//! L_d ≈ (1/K) Σ_k w_L f L_e V cos θ / p_L + (1/B) Σ_b w_B f L_e V cos θ / p_B,
-//! w_L = (K p_L)² / ((K p_L)² + (B p_B)²),   w_B = (B p_B)² / ((K p_L)² + (B p_B)²)
-//! ```
-//!
-//! (the power heuristic, β = 2), unbiased since w_L + w_B = 1 wherever either density is
-//! positive. [`Strategy::Light`] is B = 0, [`Strategy::Brdf`] is K = 0; [`Strategy::Mis`] uses
-//! both at materials with a Phong lobe and light samples alone at purely diffuse ones, where
-//! the BRDF rays were measured to cost more than they gain (see `Strategy::Mis`). Mirror and
-//! glass stay ideal: their rays are traced by the recursion and see emitters directly.
+//! Direct light from area lights for the distributed tracer: the emitter table (`Lights`),
+//! how a light sample chooses an emitter (`Selector`, the light tree) and a point on it
+//! (`Emitter`), BRDF samples that find emitters, and their combination by multiple importance
+//! sampling (`direct`). The estimator, its settings and its sources are documented on the
+//! public [`DirectLight`].
 
 mod brdf;
 mod direct;
 mod emitter;
+mod settings;
 mod tree;
 
 pub(crate) use direct::{Shading, direct};
 pub(crate) use emitter::{Emitter, Receiver, Shape};
+pub use settings::{DirectLight, EmitterSampling, LightSelection, Strategy};
 
 use glam::Vec3;
 use strahl_geometry::{Ray, Triangle};
@@ -47,66 +20,9 @@ use strahl_scene::{Scene, Shape as SceneShape};
 
 use tree::{LightTree, Weights};
 
-/// How the direct light of area lights is estimated (see the module docs of
-/// [`Distributed`](crate::Distributed)).
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum Strategy {
-    /// Shadow rays toward points sampled on the lights alone.
-    Light,
-    /// Directions sampled from the BRDF alone (cosine lobe for ρ, Phong lobe for kₛ), which
-    /// find the lights they hit.
-    Brdf,
-    /// Both, combined by multiple importance sampling with the power heuristic, at materials
-    /// with a Phong lobe (kₛ > 0); light samples alone at purely diffuse materials.
-    #[default]
-    Mis,
-}
-
-/// Which area light a shadow sample goes to.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum LightSelection {
-    /// Every emitter gets the light samples: the cost grows with their number (the plain
-    /// estimator, a reference).
-    All,
-    /// One emitter per sample, with probability proportional to its power (π L_e A).
-    Power,
-    /// One emitter per sample, chosen through the light tree (Conty Estevez and Kulla 2018)
-    /// in proportion to an estimate of its unoccluded contribution at the shading point.
-    #[default]
-    Tree,
-}
-
-/// How a point on the chosen emitter is sampled.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub enum EmitterSampling {
-    /// Uniformly by area, density r²/(A cos θ_y) in solid angle: unbounded next to the light.
-    Area,
-    /// Uniformly in the solid angle the emitter subtends (spherical triangles and
-    /// rectangles, spheres by their cone), falling back to area sampling where that is too
-    /// small for the f32 maps and to the receiver's cosine lobe where it fills nearly the
-    /// hemisphere.
-    SolidAngle,
-    /// As `SolidAngle`, with the square first warped by the bilinear interpolation of the
-    /// receiver's cosine toward the corners (pbrt-v4): a diffuse receiver under a uniform
-    /// light is then nearly noise-free.
-    #[default]
-    Projected,
-}
-
 /// Whether `x` is positive (false for NaN).
 pub(crate) fn positive(x: f32) -> bool {
     x > 0.0
-}
-
-/// The distributed tracer's settings for the direct light of area lights.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct DirectLight {
-    /// Light samples, BRDF samples, or both.
-    pub strategy: Strategy,
-    /// Which emitter a light sample goes to.
-    pub selection: LightSelection,
-    /// How a point on it is drawn.
-    pub sampling: EmitterSampling,
 }
 
 /// The scene's emitters, ready for sampling.
