@@ -76,3 +76,121 @@ pub fn cornell_box_spheres() -> Scene {
         .build()
         .expect("the preset is valid")
 }
+
+/// The parallelogram `p0, p0 + e0, p0 + e0 + e1, p0 + e1` as two triangles, normal `e0 × e1`.
+fn quad(p0: Vec3, e0: Vec3, e1: Vec3) -> Mesh {
+    Mesh::new(
+        vec![p0, p0 + e0, p0 + e0 + e1, p0 + e1],
+        vec![[0, 1, 2], [0, 2, 3]],
+    )
+}
+
+/// A floor whose Phong lobe has the exponent `n` (kₛ = 0.7, ρ = 0.05) under a 2 × 2 square
+/// light of radiance (3, 2.5, 2) 1.5 above it, seen at a slant so that the light's
+/// reflection crosses the image (96 × 64): the scene where light samples, BRDF samples and
+/// their combination by multiple importance sampling trade places as n grows.
+///
+/// ```
+/// let scene = strahl_scene::presets::glossy_floor(100.0);
+/// assert_eq!(scene.area_lights().len(), 1);
+/// assert_eq!(scene.material(scene.object("floor").unwrap().material).shininess, 100.0);
+/// ```
+#[must_use]
+pub fn glossy_floor(n: f32) -> Scene {
+    Scene::builder()
+        .camera(Camera::new(
+            Vec3::new(0.0, 1.0, -2.5),
+            Vec3::new(0.0, 0.0, 0.5),
+            Vec3::Y,
+            50.0,
+            [96, 64],
+        ))
+        .material(
+            "floor",
+            Material::diffuse(Vec3::splat(0.05)).with_specular(Vec3::splat(0.7), n),
+        )
+        .material("lamp", Material::emissive(Vec3::new(3.0, 2.5, 2.0)))
+        .object(ObjectDesc::mesh(
+            "floor",
+            quad(
+                Vec3::new(-3.0, 0.0, -3.0),
+                Vec3::new(0.0, 0.0, 6.0),
+                Vec3::new(6.0, 0.0, 0.0),
+            ),
+            "floor",
+        ))
+        .object(ObjectDesc::mesh(
+            "lamp",
+            quad(
+                Vec3::new(-1.0, 1.5, 0.0),
+                Vec3::new(2.0, 0.0, 0.0),
+                Vec3::new(0.0, 0.0, 2.0),
+            ),
+            "lamp",
+        ))
+        .build()
+        .expect("the preset is valid")
+}
+
+/// A diffuse floor (12 × 12) and a slab 0.6 above it (grey on both sides) under `count`
+/// small square lights 1 to 3 above the floor: sides 0.1 to 0.5, facing down and tilted up to
+/// about 35°, radiances 0.5 to 4.5 per channel, all drawn from a fixed PCG32 stream (128 ×
+/// 96). The scene of the many-lights tests and benchmark.
+///
+/// ```
+/// let scene = strahl_scene::presets::many_lights(100);
+/// assert_eq!(scene.area_lights().len(), 100);
+/// ```
+#[must_use]
+pub fn many_lights(count: usize) -> Scene {
+    let mut rng = strahl_sampling::Pcg32::new(23, 7);
+    let mut r = || rng.next_f32();
+    let slab = (
+        Vec3::new(-1.0, 0.6, -3.0),
+        Vec3::new(0.0, 0.0, 6.0),
+        Vec3::new(2.0, 0.0, 0.0),
+    );
+    let mut b = Scene::builder()
+        .camera(Camera::new(
+            Vec3::new(0.0, 6.0, -7.0),
+            Vec3::new(0.0, 0.0, 0.5),
+            Vec3::Y,
+            60.0,
+            [128, 96],
+        ))
+        .material("floor", Material::diffuse(Vec3::new(0.6, 0.5, 0.4)))
+        .material("slab", Material::diffuse(Vec3::splat(0.2)))
+        .object(ObjectDesc::mesh(
+            "floor",
+            quad(
+                Vec3::new(-6.0, 0.0, -6.0),
+                Vec3::new(0.0, 0.0, 12.0),
+                Vec3::new(12.0, 0.0, 0.0),
+            ),
+            "floor",
+        ))
+        .object(ObjectDesc::mesh(
+            "slab_top",
+            quad(slab.0, slab.1, slab.2),
+            "slab",
+        ))
+        .object(ObjectDesc::mesh(
+            "slab_bottom",
+            quad(slab.0, slab.2, slab.1),
+            "slab",
+        ));
+    for i in 0..count {
+        let c = Vec3::new(10.0 * r() - 5.0, 1.0 + 2.0 * r(), 10.0 * r() - 5.0);
+        let size = 0.1 + 0.4 * r();
+        let down = (-Vec3::Y + Vec3::new(r() - 0.5, 0.0, r() - 0.5)).normalize();
+        let e0 = down.cross(Vec3::Z).normalize() * size;
+        let e1 = e0.cross(down).normalize() * size;
+        let name = format!("lamp{i}");
+        let le = Vec3::new(0.5 + 4.0 * r(), 0.5 + 4.0 * r(), 0.5 + 4.0 * r());
+        // e1 × e0 = down: the light faces the floor.
+        b = b
+            .material(name.clone(), Material::emissive(le))
+            .object(ObjectDesc::mesh(name.clone(), quad(c, e1, e0), name));
+    }
+    b.build().expect("the preset is valid")
+}

@@ -16,11 +16,10 @@
 
 mod common;
 
-use common::{geometry, quad};
+use common::{geometry, independent, quad};
 use glam::{DVec3, Vec3};
-use strahl_sampling::Pattern;
 use strahl_scene::{Camera, Material, ObjectDesc, Scene, z_test};
-use strahl_trace::{DirectLight, Distributed, Strategy, Whitted};
+use strahl_trace::{DirectLight, Strategy};
 
 const KS: f32 = 0.5;
 
@@ -62,21 +61,15 @@ fn glossy_box(n: f32) -> Scene {
     b.build().unwrap()
 }
 
-fn tracer(strategy: Strategy, spp: u32, seed: u64) -> Distributed {
-    Distributed {
-        base: Whitted {
-            samples_per_pixel: spp,
-            pattern: Pattern::Random,
-            seed,
-            ..Whitted::default()
-        },
-        light_samples: 1,
-        stratified: false,
-        direct: DirectLight {
+fn tracer(strategy: Strategy, spp: u32, seed: u64) -> strahl_trace::Distributed {
+    independent(
+        spp,
+        seed,
+        DirectLight {
             strategy,
             ..DirectLight::default()
         },
-    }
+    )
 }
 
 #[test]
@@ -126,54 +119,26 @@ fn glossy_floor_under_a_closed_emitting_box_is_ks_cos_tau() {
     }
 }
 
-/// A Phong-and-diffuse floor under a large square light, partly covered: the three
-/// strategies are independent estimators of the same image (independent seeds and film
-/// positions, so each film's variance of the mean is valid). Light samples and MIS pass each
-/// other's per-pixel z-test (α = 0.01 over all pixels, Bonferroni). BRDF samples alone find
-/// this light rarely from the far floor (many zeros and a few large values: at 256 spp the
-/// per-pixel variance estimate is too unreliable for a per-pixel test, and at 32768 spp they
-/// agree to 1–3 %), so for them the image means are compared, per channel, within 4 standard
-/// errors (a sum over 384 independent pixels).
+/// A Phong-and-diffuse floor under a large square light (`presets::glossy_floor`, 24 × 16),
+/// partly covered: the three strategies are independent estimators of the same image
+/// (independent seeds and film positions, so each film's variance of the mean is valid), at
+/// 1024 spp. Light samples and MIS pass each other's per-pixel z-test (α = 0.01 over all
+/// pixels, Bonferroni; at 256 spp the light samples of the n = 300 lobe were still too skewed
+/// for it, one |z| of 4.8). BRDF samples alone find this light rarely from the far floor (many
+/// zeros and a few large values, and their per-pixel variance estimate is unreliable; at
+/// 32768 spp they agree with the others to 1–3 % per pixel), so for them the image means are
+/// compared, per channel, within 4 standard errors (a sum over 384 independent pixels).
 #[test]
 fn strategies_agree_under_a_large_light() {
     for n in [10.0f32, 300.0] {
-        let scene = Scene::builder()
-            .camera(Camera::new(
-                Vec3::new(0.0, 1.0, -2.5),
-                Vec3::new(0.0, 0.0, 0.5),
-                Vec3::Y,
-                50.0,
-                [24, 16],
-            ))
-            .material(
-                "floor",
-                Material::diffuse(Vec3::new(0.3, 0.2, 0.1))
-                    .with_specular(Vec3::new(0.3, 0.4, 0.5), n),
-            )
-            .material("lamp", Material::emissive(Vec3::new(3.0, 2.0, 1.0)))
-            .object(ObjectDesc::mesh(
-                "floor",
-                quad(
-                    Vec3::new(-3.0, 0.0, -3.0),
-                    Vec3::new(0.0, 0.0, 6.0),
-                    Vec3::new(6.0, 0.0, 0.0),
-                ),
-                "floor",
-            ))
-            .object(ObjectDesc::mesh(
-                "lamp",
-                quad(
-                    Vec3::new(-1.0, 1.5, 0.0),
-                    Vec3::new(2.0, 0.0, 0.0),
-                    Vec3::new(0.0, 0.0, 2.0),
-                ),
-                "lamp",
-            ))
-            .build()
-            .unwrap();
+        let scene = {
+            let s = strahl_scene::presets::glossy_floor(n);
+            let camera = s.camera().with_resolution(24, 16);
+            s.with_camera(camera).unwrap()
+        };
         let geo = geometry(&scene);
         let render = |s, seed| {
-            let f = tracer(s, 256, seed).render(&scene, &geo).film;
+            let f = tracer(s, 1024, seed).render(&scene, &geo).film;
             (f.to_image(), f.to_variance_of_mean_image())
         };
         let mean = |img: &strahl_scene::Image| {

@@ -1,100 +1,41 @@
 //! Many lights: a diffuse floor under 128 small emitting squares of different sizes,
-//! heights, orientations and colours, with an occluding slab. Choosing one emitter per light
+//! heights, orientations and colours, with an occluding slab (`presets::many_lights`). Choosing one emitter per light
 //! sample (through the light tree, or by power) keeps the shadow rays per shading point at
 //! `light_samples`, where sampling every emitter costs 128 of them, and both are unbiased
 //! against sampling every emitter (independent seeds and film positions, so the films'
 //! variances of the mean are valid). The tree passes the per-pixel z-test (α = 0.01 over all
 //! pixels, Bonferroni). Choosing by power alone ignores where the point is: the light next to
-//! it is picked about once in 128 samples, so its pixels' estimates are too skewed at 128 spp
-//! for a per-pixel test (|z| up to 12 from underestimated variances), and it is tested on the
-//! image mean, per channel within 4 standard errors (a sum over 192 independent pixels).
+//! it is picked about once in 128 samples, so its pixels' estimates are too skewed even at
+//! 512 spp for a per-pixel test (|z| up to 6 from underestimated variances), and it is tested
+//! on the image mean, per channel within 4 standard errors (a sum over 192 independent
+//! pixels). (At 128 spp the tree's estimates are still skewed enough for one |z| of 4.8; at
+//! 512 its largest is 2.9, at 1024 3.3.)
 
 mod common;
 
-use common::quad;
-use glam::Vec3;
+use common::independent;
 use strahl_bvh::Accelerator;
-use strahl_sampling::{Pattern, Pcg32};
-use strahl_scene::{Camera, Material, ObjectDesc, Scene, z_test};
-use strahl_trace::{DirectLight, Distributed, LightSelection, Whitted};
+use strahl_scene::{Scene, z_test};
+use strahl_trace::{DirectLight, LightSelection};
 
 const LIGHTS: usize = 128;
 
+/// The preset's 128 lights, at 16 × 12.
 fn scene() -> Scene {
-    let mut rng = Pcg32::new(17, 1);
-    let mut r = || rng.next_f32();
-    let mut b = Scene::builder()
-        .camera(Camera::new(
-            Vec3::new(0.0, 6.0, -7.0),
-            Vec3::new(0.0, 0.0, 0.5),
-            Vec3::Y,
-            60.0,
-            [16, 12],
-        ))
-        .material("floor", Material::diffuse(Vec3::new(0.6, 0.5, 0.4)))
-        .material("slab", Material::diffuse(Vec3::splat(0.2)))
-        .object(ObjectDesc::mesh(
-            "floor",
-            quad(
-                Vec3::new(-6.0, 0.0, -6.0),
-                Vec3::new(0.0, 0.0, 12.0),
-                Vec3::new(12.0, 0.0, 0.0),
-            ),
-            "floor",
-        ))
-        // A slab 0.6 above the floor, facing both ways (its two sides), shadowing a band.
-        .object(ObjectDesc::mesh(
-            "slab_top",
-            quad(
-                Vec3::new(-1.0, 0.6, -3.0),
-                Vec3::new(0.0, 0.0, 6.0),
-                Vec3::new(2.0, 0.0, 0.0),
-            ),
-            "slab",
-        ))
-        .object(ObjectDesc::mesh(
-            "slab_bottom",
-            quad(
-                Vec3::new(-1.0, 0.6, -3.0),
-                Vec3::new(2.0, 0.0, 0.0),
-                Vec3::new(0.0, 0.0, 6.0),
-            ),
-            "slab",
-        ));
-    for i in 0..LIGHTS {
-        let c = Vec3::new(10.0 * r() - 5.0, 1.0 + 2.0 * r(), 10.0 * r() - 5.0);
-        let size = 0.1 + 0.4 * r();
-        // Facing mostly down, tilted up to about 45°.
-        let tilt = Vec3::new(r() - 0.5, 0.0, r() - 0.5);
-        let e0 = (Vec3::X + tilt.y * Vec3::Y).normalize() * size;
-        let down = (-Vec3::Y + tilt).normalize();
-        let e1 = down.cross(e0).normalize() * size;
-        let name = format!("lamp{i}");
-        b = b
-            .material(
-                name.clone(),
-                Material::emissive(Vec3::new(0.5 + 4.0 * r(), 0.5 + 4.0 * r(), 0.5 + 4.0 * r())),
-            )
-            .object(ObjectDesc::mesh(name.clone(), quad(c, e0, e1), name));
-    }
-    b.build().unwrap()
+    let s = strahl_scene::presets::many_lights(LIGHTS);
+    let camera = s.camera().with_resolution(16, 12);
+    s.with_camera(camera).unwrap()
 }
 
-fn tracer(selection: LightSelection, seed: u64) -> Distributed {
-    Distributed {
-        base: Whitted {
-            samples_per_pixel: 128,
-            pattern: Pattern::Random,
-            seed,
-            ..Whitted::default()
-        },
-        light_samples: 1,
-        stratified: false,
-        direct: DirectLight {
+fn tracer(selection: LightSelection, seed: u64) -> strahl_trace::Distributed {
+    independent(
+        512,
+        seed,
+        DirectLight {
             selection,
             ..DirectLight::default()
         },
-    }
+    )
 }
 
 #[test]

@@ -332,18 +332,7 @@ impl Emitter {
                 (y, self.normal, pu * st.pdf(), Method::SphericalTriangle)
             }
             Map::Rectangle(r) => {
-                let Shape::Rectangle {
-                    corner,
-                    edge0,
-                    edge1,
-                } = self.shape
-                else {
-                    unreachable!("a rectangle's map")
-                };
-                let c = corner + shift;
-                let corners = [c, c + edge0, c + edge1, c + edge0 + edge1]
-                    .map(|q| (q - p).normalize_or_zero());
-                let (u, pu) = self.warp(mode, rx.normal, corners, u);
+                let (u, pu) = self.warp(mode, rx.normal, self.corner_directions(p, shift), u);
                 (
                     r.sample(u),
                     self.normal,
@@ -396,6 +385,13 @@ impl Emitter {
         })
     }
 
+    /// The unit directions from `p` to a rectangle's corners in the order the square's corners
+    /// map to them: (0, 0), (1, 0), (0, 1), (1, 1).
+    fn corner_directions(&self, p: Vec3, shift: Vec3) -> [Vec3; 4] {
+        let (v, _) = self.polygon(shift);
+        [v[0], v[1], v[3], v[2]].map(|q| (q - p).normalize_or_zero())
+    }
+
     /// u warped by the bilinear interpolation of the receiver's cosines toward `corners`
     /// (with [`EmitterSampling::Projected`]), and the warp's density.
     fn warp(&self, mode: EmitterSampling, n: Vec3, corners: [Vec3; 4], u: Vec2) -> (Vec2, f32) {
@@ -425,18 +421,8 @@ impl Emitter {
                 pu * st.pdf()
             }
             Map::Rectangle(r) => {
-                let Shape::Rectangle {
-                    corner,
-                    edge0,
-                    edge1,
-                } = self.shape
-                else {
-                    unreachable!("a rectangle's map")
-                };
                 let pu = if projected {
-                    let c = corner + shift;
-                    let corners = [c, c + edge0, c + edge1, c + edge0 + edge1]
-                        .map(|q| (q - p).normalize_or_zero());
+                    let corners = self.corner_directions(p, shift);
                     bilinear_pdf(r.invert(y), Self::weights(rx.normal, corners))
                 } else {
                     1.0

@@ -244,6 +244,11 @@ pub(crate) struct Selector<'a> {
 }
 
 impl Selector<'_> {
+    /// The share of the total power of the emitter the receiver lies on (0 if none).
+    fn excluded_power(&self) -> f32 {
+        self.exclude.map_or(0.0, |j| self.lights.power_share(j))
+    }
+
     /// Whether a light sample needs its 1-D number: not when only one emitter can be chosen.
     pub(crate) fn chooses(&self) -> bool {
         if self.lights.emitters.len() == 1 {
@@ -270,7 +275,7 @@ impl Selector<'_> {
             }
             LightSelection::Power => {
                 // Renormalised without the excluded emitter: u scaled onto the rest.
-                let skip = self.exclude.map_or(0.0, |j| l.power_share(j));
+                let skip = self.excluded_power();
                 let mut u = u * (1.0 - skip);
                 if let Some(j) = self.exclude {
                     let lo = if j == 0 {
@@ -308,10 +313,7 @@ impl Selector<'_> {
                 l.tree
                     .pmf(&l.emitters, &self.rx, self.exclude, self.root.as_ref(), j)
             }
-            LightSelection::Power => {
-                let skip = self.exclude.map_or(0.0, |e| l.power_share(e));
-                l.power_share(j) / (1.0 - skip)
-            }
+            LightSelection::Power => l.power_share(j) / (1.0 - self.excluded_power()),
             LightSelection::All => f32::from(u8::from(l.emitters[j as usize].can_light(&self.rx))),
         }
     }

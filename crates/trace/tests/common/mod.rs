@@ -80,3 +80,24 @@ pub(crate) fn rect_irradiance(le: f64, p: DVec3, n: DVec3, r: [f64; 4], h: f64) 
     ];
     polygon_irradiance(le, p, n, &v)
 }
+
+/// The distributed tracer with `spp` random film positions and independent light samples
+/// (one per shading point; no stratification across the pixel), `direct` and `seed`: every
+/// pixel sample independent, so a film's variance of the mean is valid for z-tests.
+pub(crate) fn independent(
+    spp: u32,
+    seed: u64,
+    direct: strahl_trace::DirectLight,
+) -> strahl_trace::Distributed {
+    strahl_trace::Distributed {
+        base: strahl_trace::Whitted {
+            samples_per_pixel: spp,
+            pattern: strahl_sampling::Pattern::Random,
+            seed,
+            ..strahl_trace::Whitted::default()
+        },
+        light_samples: 1,
+        stratified: false,
+        direct,
+    }
+}

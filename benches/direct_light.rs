@@ -24,9 +24,8 @@
 //! Times are medians of interleaved runs on all rayon threads. A Markdown table goes to stdout
 //! and CSV to `target/bench/direct_light_*.csv`; each table's header names the CPU.
 
-mod scenes;
-
 use std::fmt::Write as _;
+use std::path::Path;
 use std::time::Instant;
 
 use strahl::scene::{Comparison, Image, Scene};
@@ -159,7 +158,12 @@ fn variants() -> [(&'static str, DirectLight); 3] {
 }
 
 fn cornell() {
-    let scene = scenes::with_size(&strahl::scene::presets::cornell_box(), 256, 256);
+    let scene = {
+        let c = strahl::scene::presets::cornell_box();
+        c.clone()
+            .with_camera(c.camera().with_resolution(256, 256))
+            .expect("a valid camera")
+    };
     let geometry = strahl::geometry_of(&scene);
     let covered = strahl::area_light_pixels(&scene);
     let peer = concat!(
@@ -227,7 +231,8 @@ fn cornell() {
 }
 
 fn furnace() {
-    let scene = scenes::furnace();
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes/furnace/scene.toml");
+    let scene = strahl::io::load_scene(&path).expect("the furnace scene");
     let geometry = strahl::geometry_of(&scene);
     println!("\n## Furnace (exact 1.5), distributed, 64² ({})\n", cpu());
     println!(
@@ -280,7 +285,7 @@ fn glossy() {
     let mut csv = String::from("exponent,strategy,spp,seconds,rmse,rmse_equal_time\n");
     let strategies = [Strategy::Light, Strategy::Brdf, Strategy::Mis];
     for n in [10.0f32, 30.0, 100.0, 300.0, 1000.0] {
-        let scene = scenes::glossy(n);
+        let scene = strahl::scene::presets::glossy_floor(n);
         let geometry = strahl::geometry_of(&scene);
         let pixels = (scene.camera().width() * scene.camera().height()) as usize;
         let (reference, ref_noise) = reference(&scene, &geometry, 2048, &vec![false; pixels]);
@@ -326,7 +331,7 @@ fn glossy() {
 }
 
 fn lights() {
-    let scene = scenes::many_lights(128);
+    let scene = strahl::scene::presets::many_lights(128);
     let geometry = strahl::geometry_of(&scene);
     println!(
         "\n## 128 lights over a floor, 128 × 96, 64 spp ({})\n",
