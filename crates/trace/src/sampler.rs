@@ -34,6 +34,8 @@ pub(crate) struct Dist {
     spp: u32,
     /// Estimators evaluated so far at the eye ray's hit (each gets its own permutations).
     slot: u32,
+    /// The last stratum grid: (cells, `strata(cells)`).
+    grid: (u32, UVec2),
 }
 
 impl Dist {
@@ -46,6 +48,7 @@ impl Dist {
             light_samples,
             spp,
             slot: 0,
+            grid: (1, UVec2::ONE),
         }
     }
 
@@ -109,7 +112,10 @@ impl Dist {
             permute(me.index, me.spp, salt) * big_k + k
         };
         let top = 1.0 - f32::EPSILON / 2.0;
-        let grid = strata(n);
+        if self.grid.0 != n {
+            self.grid = (n, strata(n));
+        }
+        let grid = self.grid.1;
         let c = cell(self, tag);
         let point = Vec2::new(
             ((c % grid.x) as f32 + jitter.x) / grid.x as f32,

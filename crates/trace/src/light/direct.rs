@@ -7,7 +7,7 @@ use strahl_geometry::{Intersect, Ray, SurfacePoint};
 use strahl_scene::Material;
 
 use super::brdf::Lobes;
-use super::emitter::Receiver;
+use super::emitter::{Prepared, Receiver};
 use super::{DirectLight, LightSelection, Lights, Selector, Strategy};
 use crate::optics::reflect;
 use crate::sampler::Dist;
@@ -65,6 +65,9 @@ struct Estimator<'a> {
     n_brdf: u32,
     /// The lights cover half the receiver's cosine-weighted hemisphere or more.
     covered: bool,
+    /// The last emitter prepared for the receiver (its map, warp weights): the K light
+    /// samples and the BRDF samples mostly meet the same one.
+    cache: Option<(u32, Prepared)>,
 }
 
 impl Estimator<'_> {
@@ -85,6 +88,18 @@ impl Estimator<'_> {
         self.s.material.shininess * e.solid_angle(&self.rx) >= BRDF_PAYS
     }
 
+    /// Emitter `j` prepared for the receiver, from the cache when it was the last one.
+    fn prepared(&mut self, j: u32) -> Prepared {
+        match self.cache {
+            Some((k, p)) if k == j => p,
+            _ => {
+                let p = self.lights.emitters[j as usize].prepare(&self.rx, self.config.sampling);
+                self.cache = Some((j, p));
+                p
+            }
+        }
+    }
+
     fn brdf(&self, l: Vec3) -> Vec3 {
         let m = self.s.material;
         m.diffuse_brdf() + m.phong_brdf(reflect(self.s.eye, self.s.normal).dot(l))
@@ -92,9 +107,10 @@ impl Estimator<'_> {
 
     /// f L_e cos θ / (K p_L) · w_L of one light sample on emitter `j` chosen with probability
     /// `pmf`, with the 2-D number `u`.
-    fn light_sample(&self, j: u32, pmf: f32, u: glam::Vec2, stats: &mut RenderStats) -> Vec3 {
+    fn light_sample(&mut self, j: u32, pmf: f32, u: glam::Vec2, stats: &mut RenderStats) -> Vec3 {
+        let prep = self.prepared(j);
         let e = &self.lights.emitters[j as usize];
-        let Some(ls) = e.sample(&self.rx, u, self.config.sampling) else {
+        let Some(ls) = e.sample_prepared(&self.rx, &prep, u) else {
             return Vec3::ZERO;
         };
         ls.method.count(&mut stats.drawn.light_methods);
@@ -128,7 +144,7 @@ impl Estimator<'_> {
     }
 
     /// f L_e cos θ / (B p_B) · w_B of one BRDF sample with the numbers (`choice`, `u`).
-    fn brdf_sample(&self, choice: f32, u: glam::Vec2, stats: &mut RenderStats) -> Vec3 {
+    fn brdf_sample(&mut self, choice: f32, u: glam::Vec2, stats: &mut RenderStats) -> Vec3 {
         let w_dir = self.lobes.sample(choice, u);
         let cos = self.s.normal.dot(w_dir);
         let p_brdf = self.lobes.pdf(w_dir);
@@ -148,12 +164,14 @@ impl Estimator<'_> {
         if ny.dot(w_dir) >= 0.0 || !self.brdf_for(j) {
             return Vec3::ZERO;
         }
-        let e = &self.lights.emitters[j as usize];
         let p_light = if self.n_light > 0 {
-            self.selector.pmf(j) * e.pdf(&self.rx, w_dir, y, self.config.sampling)
+            let prep = self.prepared(j);
+            let e = &self.lights.emitters[j as usize];
+            self.selector.pmf(j) * e.pdf_prepared(&self.rx, &prep, w_dir, y)
         } else {
             0.0
         };
+        let e = &self.lights.emitters[j as usize];
         let w = power_heuristic(self.n_brdf as f32 * p_brdf, self.n_light as f32 * p_light);
         if w == 0.0 {
             return Vec3::ZERO;
@@ -227,7 +245,7 @@ pub(crate) fn direct(
         Strategy::Brdf => (0, k),
         Strategy::Mis => (k, if covered || (phong && pays()) { k } else { 0 }),
     };
-    let est = Estimator {
+    let mut est = Estimator {
         lights,
         config,
         geometry,
@@ -239,6 +257,7 @@ pub(crate) fn direct(
         n_light,
         n_brdf,
         covered,
+        cache: None,
     };
     let mut sum = Vec3::ZERO;
     if n_light > 0 {

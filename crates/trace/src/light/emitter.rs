@@ -108,12 +108,24 @@ pub(crate) struct Emitter {
 }
 
 /// Which map samples an emitter from a receiver, decided from (x, n) alone.
+#[derive(Clone, Copy)]
 enum Map {
     Triangle(SphericalTriangle),
     Rectangle(SphericalRectangle),
     Area,
     Cosine,
     Cone,
+}
+
+/// An emitter as seen from one receiver: the map that samples it, with the cosine warp's
+/// corner weights and the shift to the receiver's instant, computed once for all the
+/// receiver's samples of it.
+#[derive(Clone, Copy)]
+pub(crate) struct Prepared {
+    map: Map,
+    /// The bilinear warp's corner weights (with [`EmitterSampling::Projected`]).
+    weights: Option<[f32; 4]>,
+    shift: Vec3,
 }
 
 /// The mean of the channels.
@@ -312,27 +324,70 @@ impl Emitter {
         corners.map(|w| n.dot(w).max(0.01))
     }
 
+    /// The emitter as seen from the receiver, ready for [`Emitter::sample_prepared`] and
+    /// [`Emitter::pdf_prepared`].
+    pub(crate) fn prepare(&self, rx: &Receiver, mode: EmitterSampling) -> Prepared {
+        let shift = rx.time * self.motion;
+        let map = self.map(rx, mode, shift);
+        let corners = match &map {
+            Map::Triangle(st) => {
+                let [a, b, c] = st.vertices();
+                Some([b, b, a, c])
+            }
+            Map::Rectangle(_) => {
+                let (v, _) = self.polygon(shift);
+                Some([v[0], v[1], v[3], v[2]].map(|q| (q - rx.point).normalize_or_zero()))
+            }
+            _ => None,
+        };
+        let weights = corners
+            .filter(|_| mode == EmitterSampling::Projected)
+            .map(|c| Self::weights(rx.normal, c));
+        Prepared {
+            map,
+            weights,
+            shift,
+        }
+    }
+
     /// A point on the emitter seen from the receiver, for the 2-D number `u`; `None` if the
     /// sample cannot light the receiver (a cosine sample that missed, the back of the light,
     /// a degenerate direction).
+    #[cfg(test)]
     pub(crate) fn sample(
         &self,
         rx: &Receiver,
         u: Vec2,
         mode: EmitterSampling,
     ) -> Option<LightSample> {
-        let shift = rx.time * self.motion;
-        let p = rx.point;
-        let (y, ny, pdf, method) = match self.map(rx, mode, shift) {
+        self.sample_prepared(rx, &self.prepare(rx, mode), u)
+    }
+
+    /// [`Emitter::sample`] with the emitter prepared for the receiver.
+    pub(crate) fn sample_prepared(
+        &self,
+        rx: &Receiver,
+        prep: &Prepared,
+        u: Vec2,
+    ) -> Option<LightSample> {
+        let (p, shift) = (rx.point, prep.shift);
+        // u warped by the bilinear interpolation of the receiver's cosines toward the corners,
+        // and the warp's density.
+        let warp = |u: Vec2| match prep.weights {
+            Some(w) => {
+                let uw = square_to_bilinear(u, w);
+                (uw, bilinear_pdf(uw, w))
+            }
+            None => (u, 1.0),
+        };
+        let (y, ny, pdf, method) = match &prep.map {
             Map::Triangle(st) => {
-                let [a, b, c] = st.vertices();
-                let (u, pu) = self.warp(mode, rx.normal, [b, b, a, c], u);
-                let w = st.sample(u);
-                let y = self.hit_plane(p, w, shift)?;
+                let (u, pu) = warp(u);
+                let y = self.hit_plane(p, st.sample(u), shift)?;
                 (y, self.normal, pu * st.pdf(), Method::SphericalTriangle)
             }
             Map::Rectangle(r) => {
-                let (u, pu) = self.warp(mode, rx.normal, self.corner_directions(p, shift), u);
+                let (u, pu) = warp(u);
                 (
                     r.sample(u),
                     self.normal,
@@ -385,49 +440,26 @@ impl Emitter {
         })
     }
 
-    /// The unit directions from `p` to a rectangle's corners in the order the square's corners
-    /// map to them: (0, 0), (1, 0), (0, 1), (1, 1).
-    fn corner_directions(&self, p: Vec3, shift: Vec3) -> [Vec3; 4] {
-        let (v, _) = self.polygon(shift);
-        [v[0], v[1], v[3], v[2]].map(|q| (q - p).normalize_or_zero())
-    }
-
-    /// u warped by the bilinear interpolation of the receiver's cosines toward `corners`
-    /// (with [`EmitterSampling::Projected`]), and the warp's density.
-    fn warp(&self, mode: EmitterSampling, n: Vec3, corners: [Vec3; 4], u: Vec2) -> (Vec2, f32) {
-        if mode != EmitterSampling::Projected {
-            return (u, 1.0);
-        }
-        let w = Self::weights(n, corners);
-        let uw = square_to_bilinear(u, w);
-        (uw, bilinear_pdf(uw, w))
-    }
-
     /// The solid-angle density with which [`Emitter::sample`] draws the direction `w` from the
     /// receiver toward the point `y` on the emitter (0 if it never would).
+    #[cfg(test)]
     pub(crate) fn pdf(&self, rx: &Receiver, w: Vec3, y: Vec3, mode: EmitterSampling) -> f32 {
-        let shift = rx.time * self.motion;
+        self.pdf_prepared(rx, &self.prepare(rx, mode), w, y)
+    }
+
+    /// [`Emitter::pdf`] with the emitter prepared for the receiver.
+    pub(crate) fn pdf_prepared(&self, rx: &Receiver, prep: &Prepared, w: Vec3, y: Vec3) -> f32 {
         let p = rx.point;
-        let projected = mode == EmitterSampling::Projected;
-        match self.map(rx, mode, shift) {
+        match &prep.map {
             Map::Triangle(st) => {
-                let [a, b, c] = st.vertices();
-                let pu = if projected {
-                    let weights = Self::weights(rx.normal, [b, b, a, c]);
-                    bilinear_pdf(st.invert(w), weights)
-                } else {
-                    1.0
-                };
-                pu * st.pdf()
+                prep.weights
+                    .map_or(1.0, |weights| bilinear_pdf(st.invert(w), weights))
+                    * st.pdf()
             }
             Map::Rectangle(r) => {
-                let pu = if projected {
-                    let corners = self.corner_directions(p, shift);
-                    bilinear_pdf(r.invert(y), Self::weights(rx.normal, corners))
-                } else {
-                    1.0
-                };
-                pu * r.pdf()
+                prep.weights
+                    .map_or(1.0, |weights| bilinear_pdf(r.invert(y), weights))
+                    * r.pdf()
             }
             Map::Area => {
                 let to = y - p;
@@ -439,7 +471,7 @@ impl Emitter {
                 let Shape::Sphere(s) = self.shape else {
                     unreachable!("a sphere's map")
                 };
-                sphere_solid_angle_pdf(p, s.center + shift, s.radius)
+                sphere_solid_angle_pdf(p, s.center + prep.shift, s.radius)
             }
         }
     }
