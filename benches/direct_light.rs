@@ -303,7 +303,9 @@ fn glossy() {
                 )
             })
             .collect();
-        let runs = interleaved(&scene, &geometry, &tracers, 3);
+        // Seven interleaved runs: the MIS and light-only runs differ by a few per cent in time
+        // where they draw the same samples (small n), under the machine's noise of ±15 %.
+        let runs = interleaved(&scene, &geometry, &tracers, 7);
         let t_mis = runs[2].1;
         let mut eq = Vec::new();
         for (s, (r, secs)) in strategies.iter().zip(&runs) {

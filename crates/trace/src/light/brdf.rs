@@ -48,6 +48,11 @@ impl Lobes {
         })
     }
 
+    /// Whether the diffuse lobe carries at least half the albedo.
+    pub(crate) fn mostly_diffuse(&self) -> bool {
+        self.diffuse >= 0.5
+    }
+
     /// Whether both lobes are present (else [`Lobes::sample`] ignores its 1-D number).
     pub(crate) fn chooses(&self) -> bool {
         self.diffuse > 0.0 && self.diffuse < 1.0

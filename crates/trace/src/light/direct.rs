@@ -8,7 +8,7 @@ use strahl_scene::Material;
 
 use super::brdf::Lobes;
 use super::emitter::{Prepared, Receiver};
-use super::{DirectLight, LightSelection, Lights, Selector, Strategy};
+use super::{DirectLight, LightSelection, Lights, Selector, SolidAngles, Strategy};
 use crate::optics::reflect;
 use crate::sampler::Dist;
 use crate::stats::RenderStats;
@@ -65,6 +65,8 @@ struct Estimator<'a> {
     n_brdf: u32,
     /// The lights cover half the receiver's cosine-weighted hemisphere or more.
     covered: bool,
+    /// The emitters' solid angles, when there are few.
+    angles: SolidAngles,
     /// The last emitter prepared for the receiver (its map, warp weights): the K light
     /// samples and the BRDF samples mostly meet the same one.
     cache: Option<(u32, Prepared)>,
@@ -77,15 +79,18 @@ impl Estimator<'_> {
     /// narrow against the light, n Ω_j(x) ≥ [`BRDF_PAYS`]. Elsewhere the light samples carry emitter
     /// `j` alone (weight 1) and BRDF samples that find it are dropped (weight 0): a
     /// deterministic choice per point and emitter, so the weights still add up to 1.
-    fn brdf_for(&self, j: u32) -> bool {
+    fn brdf_for(&mut self, j: u32) -> bool {
         if self.n_brdf == 0 {
             return false;
         }
         if self.n_light == 0 || self.covered {
             return true;
         }
-        let e = &self.lights.emitters[j as usize];
-        self.s.material.shininess * e.solid_angle(&self.rx) >= BRDF_PAYS
+        let omega = match self.angles.get(self.lights, &self.rx).get(j as usize) {
+            Some(&o) => o,
+            None => self.lights.emitters[j as usize].solid_angle(&self.rx),
+        };
+        self.s.material.shininess * omega >= BRDF_PAYS
     }
 
     /// Emitter `j` prepared for the receiver, from the cache when it was the last one.
@@ -231,19 +236,23 @@ pub(crate) fn direct(
     let exclude = lights.emitter_of(s.primitive);
     let selector = lights.selector(config.selection, rx, exclude);
     // With multiple importance sampling, BRDF samples only where they pay for some emitter:
-    // where the lights cover half the cosine-weighted hemisphere (a room of lights: cosine
-    // samples then mostly find one, and the estimate is nearly exact; the furnace's MSE × time
-    // is 4× lower with them), or where the Phong lobe is narrow against a light (see
-    // [`BRDF_PAYS`]). Not at a diffuse point under a small light (the Cornell box: no lower
+    // where the lights cover half the cosine-weighted hemisphere of a mostly diffuse point (a
+    // room of lights: cosine samples then mostly find one, and the estimate is nearly exact;
+    // the furnace's MSE × time is 4× lower with them), or where the Phong lobe is narrow
+    // against a light (see [`BRDF_PAYS`]). Not at a diffuse point under a small light (the Cornell box: no lower
     // error, a quarter more time).
-    let covered = config.strategy == Strategy::Mis
-        && s.material.diffuse.max_element() > 0.0
-        && lights.coverage(&rx, &selector) >= 0.5;
-    let pays = || s.material.shininess * lights.solid_angle_bound(&rx) >= BRDF_PAYS;
+    let mis = config.strategy == Strategy::Mis;
+    let mut angles = SolidAngles::default();
+    let covered =
+        mis && lobes.mostly_diffuse() && lights.coverage(&rx, &selector, &mut angles) >= 0.5;
+    let pays = mis
+        && phong
+        && !covered
+        && lights.some_solid_angle_reaches(&rx, BRDF_PAYS / s.material.shininess, &mut angles);
     let (n_light, n_brdf) = match config.strategy {
         Strategy::Light => (k, 0),
         Strategy::Brdf => (0, k),
-        Strategy::Mis => (k, if covered || (phong && pays()) { k } else { 0 }),
+        Strategy::Mis => (k, if covered || pays { k } else { 0 }),
     };
     let mut est = Estimator {
         lights,
@@ -257,6 +266,7 @@ pub(crate) fn direct(
         n_light,
         n_brdf,
         covered,
+        angles,
         cache: None,
     };
     let mut sum = Vec3::ZERO;

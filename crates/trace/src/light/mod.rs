@@ -180,46 +180,66 @@ impl Lights {
         self.power_cdf[j] - if j == 0 { 0.0 } else { self.power_cdf[j - 1] }
     }
 
-    /// An upper bound of the solid angle any one emitter subtends from the receiver: exact
-    /// for a handful of emitters, the light tree's root sphere's for more.
-    pub(crate) fn solid_angle_bound(&self, rx: &Receiver) -> f32 {
-        if self.emitters.len() <= tree::LEAF_SIZE {
-            self.emitters
-                .iter()
-                .map(|e| e.solid_angle(rx))
-                .fold(0.0, f32::max)
-        } else {
-            self.tree.solid_angle_bound(rx.point)
+    /// Whether some emitter may subtend a solid angle of `omega` or more from the receiver:
+    /// decided exactly for a handful of emitters (a cheap bound first), by the light tree's
+    /// root sphere for more.
+    pub(crate) fn some_solid_angle_reaches(
+        &self,
+        rx: &Receiver,
+        omega: f32,
+        angles: &mut SolidAngles,
+    ) -> bool {
+        if self.emitters.len() > tree::LEAF_SIZE {
+            return self.tree.solid_angle_bound(rx.point) >= omega;
         }
+        if self
+            .emitters
+            .iter()
+            .all(|e| e.solid_angle_upper(rx) < omega)
+        {
+            return false;
+        }
+        angles.get(self, rx).iter().any(|&o| o >= omega)
     }
 
     /// The share of a diffuse receiver's cosine-weighted hemisphere that the emitters cover,
     /// unoccluded: F = (1/π) Σⱼ ∫ cos θ dω over the emitters that can light it (the form
     /// factor to them), exact for a handful of emitters (Lambert's formula, or the selector's
-    /// weights when it has them); 0 for more, and no more than a cheap bound says
-    /// (Σ min(2π, A/h²)/π with h the distance to an emitter's plane).
-    pub(crate) fn coverage(&self, rx: &Receiver, selector: &Selector<'_>) -> f32 {
+    /// weights when it has them); 0 for more. Below ½ only a bound is returned: Σ Ω/π, or the
+    /// cheaper Σ min(2π, A/h²)/π with h the distance to an emitter's plane.
+    pub(crate) fn coverage(
+        &self,
+        rx: &Receiver,
+        selector: &Selector<'_>,
+        angles: &mut SolidAngles,
+    ) -> f32 {
+        use std::f32::consts::{FRAC_PI_2, PI};
         if self.emitters.len() > tree::LEAF_SIZE {
             return 0.0;
         }
         let bound: f32 = self.emitters.iter().map(|e| e.solid_angle_upper(rx)).sum();
-        if bound < std::f32::consts::FRAC_PI_2 {
-            return bound / std::f32::consts::PI;
+        if bound < FRAC_PI_2 {
+            return bound / PI;
         }
         let share = |j: usize, importance: f32| {
-            importance / (std::f32::consts::PI * emitter::mean(self.emitters[j].radiance))
+            importance / (PI * emitter::mean(self.emitters[j].radiance))
         };
-        match &selector.root {
-            Some(w) => w.weights()[..self.emitters.len()]
+        if let Some(w) = &selector.root {
+            return w.weights()[..self.emitters.len()]
                 .iter()
                 .enumerate()
                 .map(|(j, &i)| share(j, i))
-                .sum(),
-            None => (0..self.emitters.len())
-                .filter(|&j| Some(j as u32) != selector.exclude)
-                .map(|j| share(j, self.emitters[j].importance(rx)))
-                .sum(),
+                .sum();
         }
+        // F ≤ Ω/π: the exact solid angles settle most points without Lambert's formula.
+        let omega: f32 = angles.get(self, rx).iter().sum();
+        if omega < FRAC_PI_2 {
+            return omega / PI;
+        }
+        (0..self.emitters.len())
+            .filter(|&j| Some(j as u32) != selector.exclude)
+            .map(|j| share(j, self.emitters[j].importance(rx)))
+            .sum()
     }
 
     /// The nearest emitter other than `exclude` along `ray`: `(emitter, t, point, normal)`.
@@ -229,6 +249,31 @@ impl Lights {
         exclude: Option<u32>,
     ) -> Option<(u32, f32, Vec3, Vec3)> {
         self.tree.intersect(&self.emitters, ray, exclude)
+    }
+}
+
+/// The exact solid angles of a handful of emitters from one receiver, computed once, when
+/// first needed.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct SolidAngles {
+    angles: Option<([f32; tree::LEAF_SIZE], usize)>,
+}
+
+impl SolidAngles {
+    /// The solid angles of the emitters (empty if there are more than a handful).
+    pub(crate) fn get(&mut self, lights: &Lights, rx: &Receiver) -> &[f32] {
+        let (a, n) = self.angles.get_or_insert_with(|| {
+            let mut a = [0.0; tree::LEAF_SIZE];
+            let n = lights.emitters.len();
+            if n > tree::LEAF_SIZE {
+                return (a, 0);
+            }
+            for (o, e) in a.iter_mut().zip(&lights.emitters) {
+                *o = e.solid_angle(rx);
+            }
+            (a, n)
+        });
+        &a[..*n]
     }
 }
 

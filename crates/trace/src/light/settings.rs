@@ -9,7 +9,8 @@ pub enum Strategy {
     /// find the lights they hit.
     Brdf,
     /// Both, combined by multiple importance sampling with the power heuristic, where BRDF
-    /// samples pay: where the lights cover half the cosine-weighted hemisphere, or a Phong
+    /// samples pay: where the lights cover half the cosine-weighted hemisphere of a mostly
+    /// diffuse point, or a Phong
     /// lobe of exponent n is narrow against a light of solid angle Ω (n Ω ≥ 8π); light
     /// samples alone elsewhere (see [`DirectLight`]).
     #[default]
@@ -95,7 +96,8 @@ pub enum EmitterSampling {
 /// K is [`Distributed::light_samples`](crate::Distributed::light_samples) (per emitter with
 /// [`LightSelection::All`]); [`Strategy::Mis`] adds B = K BRDF samples only where they pay,
 /// a choice made per point (and per emitter) so the weights still add up: where the lights
-/// cover half the cosine-weighted hemisphere or more (a room of lights, the furnace), and for
+/// cover half the cosine-weighted hemisphere or more of a mostly diffuse point (the diffuse
+/// lobe carrying at least half the albedo; a room of lights, the furnace), and for
 /// an emitter of solid angle Ω where a Phong lobe of exponent n is narrow against it,
 /// n Ω ≥ 8π (the light samples' relative variance for the lobe, about n Ω/(4π) − 1, then
 /// exceeds 1). Elsewhere — a diffuse point under a small light — BRDF samples were measured
