@@ -1,12 +1,14 @@
 //! The `strahl` command-line renderer.
 //!
 //! ```text
-//! strahl render [SCENE] [--pipeline whitted|distributed|gouraud|phong|radiosity] [--width W] [--height H] [--spp N]
+//! strahl render [SCENE] [--pipeline whitted|distributed|gouraud|phong|radiosity|radiosity-trace]
+//!               [--width W] [--height H] [--spp N]
 //!               [--pattern grid|random|jitter|poisson] [--adaptive] [--max-depth D]
 //!               [--min-weight W] [--fresnel] [--seed S] [--threads T] [--exposure E]
 //!               [--out FILE.png|FILE.exr] [--stats FILE.json] [--ray-tree X,Y]
-//!               distributed only: [--light-samples K] [--aperture-radius R]
-//!               [--focus-distance D] [--shutter OPEN,CLOSE]
+//!               distributed only: [--light-samples K] [--direct light|brdf|mis]
+//!               [--light-selection all|power|tree] [--emitter-sampling area|solid-angle|projected]
+//!               [--aperture-radius R] [--focus-distance D] [--shutter OPEN,CLOSE]
 //!               radiosity only: [--patch-area A | --patches N]
 //!               [--form-factors analytic|hemicube|raycast] [--hemicube-resolution R]
 //!               [--ff-rays K] [--ff-points P] [--solver jacobi|gauss-seidel|progressive]

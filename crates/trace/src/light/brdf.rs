@@ -11,7 +11,6 @@
 //! p_B(ω) = P_d cos θ/π + (1 − P_d) (n + 1)/(2π) cosⁿ α   (θ < π/2, else 0).
 //! ```
 
-use super::positive;
 use std::f32::consts::FRAC_1_PI;
 
 use glam::{Vec2, Vec3};
@@ -20,6 +19,7 @@ use strahl_sampling::warp::{phong_lobe_pdf, square_to_cosine_hemisphere, square_
 use strahl_scene::Material;
 
 use super::emitter::mean;
+use super::positive;
 use crate::optics::reflect;
 
 /// The lobes of a shading point's BRDF.

@@ -1,14 +1,13 @@
 //! The direct-light estimator at one shading point: light samples and BRDF samples, weighted
 //! by the power heuristic (see the module docs of `light`).
 
-use super::positive;
 use glam::Vec3;
 use strahl_geometry::{Intersect, Ray, SurfacePoint};
 use strahl_scene::Material;
 
 use super::brdf::Lobes;
 use super::emitter::{Prepared, Receiver};
-use super::{DirectLight, LightSelection, Lights, Selector, SolidAngles, Strategy};
+use super::{DirectLight, LightSelection, Lights, Selector, SolidAngles, Strategy, positive};
 use crate::optics::reflect;
 use crate::sampler::Dist;
 use crate::stats::RenderStats;

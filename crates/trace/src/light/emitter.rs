@@ -15,8 +15,9 @@
 //!   p = cos θ_x/π;
 //! - **cone** (spheres, from outside): uniform in the cone of directions that hit it.
 //!
-//! Which one applies is a function of (x, n) alone, so [`Emitter::pdf`] evaluates the density
-//! of any direction (a BRDF sample that found the light) for multiple importance sampling.
+//! Which one applies is a function of (x, n) alone ([`Emitter::prepare`] decides it once per
+//! receiver), so [`Emitter::pdf_prepared`] evaluates the density of any direction (a BRDF
+//! sample that found the light) for multiple importance sampling.
 
 use std::f32::consts::{FRAC_1_PI, PI};
 
@@ -363,7 +364,9 @@ impl Emitter {
         self.sample_prepared(rx, &self.prepare(rx, mode), u)
     }
 
-    /// [`Emitter::sample`] with the emitter prepared for the receiver.
+    /// A point on the emitter seen from the receiver, for the 2-D number `u`, the emitter
+    /// prepared for it; `None` if the sample cannot light the receiver (a cosine sample that
+    /// missed, the back of the light, a degenerate direction).
     pub(crate) fn sample_prepared(
         &self,
         rx: &Receiver,
@@ -447,7 +450,8 @@ impl Emitter {
         self.pdf_prepared(rx, &self.prepare(rx, mode), w, y)
     }
 
-    /// [`Emitter::pdf`] with the emitter prepared for the receiver.
+    /// The solid-angle density with which [`Emitter::sample_prepared`] draws the direction
+    /// `w` from the receiver toward the point `y` on the emitter (0 if it never would).
     pub(crate) fn pdf_prepared(&self, rx: &Receiver, prep: &Prepared, w: Vec3, y: Vec3) -> f32 {
         let p = rx.point;
         match &prep.map {

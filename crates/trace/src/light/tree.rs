@@ -27,7 +27,6 @@
 //! The same boxes find the nearest emitter along a ray ([`LightTree::intersect`]), which is
 //! how a BRDF sample learns whether it reaches a light (then one shadow ray checks the way).
 
-use super::positive;
 use std::f32::consts::{FRAC_PI_2, PI};
 
 use glam::Vec3;
@@ -35,6 +34,7 @@ use strahl_geometry::{Aabb, Ray};
 use strahl_sampling::warp::angle_between;
 
 use super::emitter::{Emitter, Receiver};
+use super::positive;
 
 /// The most emitters in the root when it is a leaf (half as many in deeper leaves); within a
 /// leaf the choice follows each one's exact irradiance.
