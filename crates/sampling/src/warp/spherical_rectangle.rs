@@ -29,7 +29,7 @@
 //! a_u spans only [k, k + Ω], and the absolute rounding of k (≈ 10⁻⁷) becomes a position
 //! error ∝ 1/Ω: against the same map in f64, 3·10⁻³ of the rectangle's angular size at
 //! Ω = 10⁻⁴, 1.5·10⁻⁴ at 10⁻³, 4·10⁻⁵ at 10⁻², below 10⁻⁶ from 0.1 to 5 sr and 3·10⁻⁵ at
-//! 6.27 sr (this crate's `tests/spherical.rs`). Renderers use it between
+//! 6.27 sr (this crate's `tests/spherical_accuracy.rs`). Renderers use it between
 //! [`SphericalRectangle::MIN_SOLID_ANGLE`] and [`SphericalRectangle::MAX_SOLID_ANGLE`].
 //!
 //! Sources: C. Ureña, M. Fajardo and A. King, "An Area-Preserving Parametrization for

@@ -208,3 +208,15 @@ pub(crate) fn integrate_sphere(
     }
     total
 }
+
+/// The solid angle of the triangle `v` from `p` by Girard's theorem in f64 (angle sum − π),
+/// independent of the f32 code's Van Oosterom–Strackee formula.
+pub(crate) fn girard(p: DVec3, v: [DVec3; 3]) -> f64 {
+    let u = v.map(|q| (q - p).normalize());
+    let angle = |a: DVec3, b: DVec3, c: DVec3| {
+        let (n1, n2) = (a.cross(b).normalize(), a.cross(c).normalize());
+        n1.dot(n2).clamp(-1.0, 1.0).acos()
+    };
+    angle(u[0], u[1], u[2]) + angle(u[1], u[2], u[0]) + angle(u[2], u[0], u[1])
+        - std::f64::consts::PI
+}

@@ -78,7 +78,7 @@ pub enum EmitterSampling {
 ///   for triangles and 2·10⁻³ sr for rectangles: area sampling is as good there) or the
 ///   light fills nearly the hemisphere (above 6.1 and 6.2 sr: the receiver's cosine lobe,
 ///   kept where it hits the light), other densities take over (measured in
-///   `strahl-sampling`'s `tests/spherical.rs`);
+///   `strahl-sampling`'s `tests/spherical_accuracy.rs`);
 /// - **BRDF samples**: ω from the lobes of f cos θ (the cosine lobe for ρ, the normalised
 ///   Phong lobe around the mirror direction for kₛ, chosen by their albedos), density p_B(ω);
 ///   the ray finds the nearest emitter through the light tree's boxes, and one shadow ray
