@@ -1,6 +1,7 @@
 //! Many lights: a diffuse floor under 128 small emitting squares of different sizes,
-//! heights, orientations and colours, with an occluding slab (`presets::many_lights`). Choosing one emitter per light
-//! sample (through the light tree, or by power) keeps the shadow rays per shading point at
+//! heights, orientations and colours, with an occluding slab (`presets::many_lights`).
+//! Choosing one emitter per light sample (through the light tree, or by power) keeps the
+//! shadow rays per shading point at
 //! `light_samples`, where sampling every emitter costs 128 of them, and both are unbiased
 //! against sampling every emitter (independent seeds and film positions, so the films'
 //! variances of the mean are valid). The tree passes the per-pixel z-test (α = 0.01 over all

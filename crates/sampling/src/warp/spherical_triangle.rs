@@ -31,10 +31,11 @@
 //! (a 10⁻³ error of the sub-triangle near the edge AB at Ω = 5·10⁻³): it is evaluated here in
 //! a form without cancellation (see `c_prime`), and all 1 − cos terms as ‖x − y‖²/2, which
 //! keeps the f32 map within 10⁻⁶ of the triangle's angular size against the same map in f64
-//! from Ω = 5·10⁻⁷ to 4.5 sr (this crate's `tests/spherical_accuracy.rs`), once the vertices are
-//! rotated so that AC is the longest side (otherwise a point 10⁻³ above an edge loses
+//! from Ω = 5·10⁻⁷ to 4.5 sr (this crate's `tests/spherical_accuracy.rs`), once the vertices
+//! are rotated so that AC is the longest side (otherwise a point 10⁻³ above an edge loses
 //! 3·10⁻³ of the projected solid angle). Near 2π (the point next to the triangle's interior)
-//! C′ becomes ill-conditioned: the error is 3·10⁻⁵ at Ω = 6.1 and 3·10⁻³ at 6.265. Renderers use the map between [`SphericalTriangle::MIN_SOLID_ANGLE`] and
+//! C′ becomes ill-conditioned: the error is 3·10⁻⁵ at Ω = 6.1 and 3·10⁻³ at 6.265. Renderers
+//! use the map between [`SphericalTriangle::MIN_SOLID_ANGLE`] and
 //! [`SphericalTriangle::MAX_SOLID_ANGLE`], and outside sample by area (small: the 1/r² over
 //! the light is then nearly constant) or by the receiver's cosine lobe (large: the light
 //! fills nearly the whole hemisphere).

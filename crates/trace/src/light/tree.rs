@@ -19,10 +19,10 @@
 //! probability I_child / (I_left + I_right), the number u rescaled for the next choice; in a
 //! leaf (up to [`LEAF_SIZE`] emitters at the root, half as many below) an emitter is chosen
 //! in proportion to its exact unoccluded irradiance at x ([`Emitter::importance`]), so a
-//! scene of a handful of lights is sampled in proportion to what each sends. The probability of an emitter is the product of
-//! the choices on its path, so [`LightTree::pmf`] recomputes it for a direction that a BRDF
-//! sample found. The emitter that x lies on is given importance 0: a planar emitter cannot
-//! light its own points.
+//! scene of a handful of lights is sampled in proportion to what each sends. The probability
+//! of an emitter is the product of the choices on its path, so [`LightTree::pmf`] recomputes
+//! it for a direction that a BRDF sample found. The emitter that x lies on is given
+//! importance 0: a planar emitter cannot light its own points.
 //!
 //! The same boxes find the nearest emitter along a ray ([`LightTree::intersect`]), which is
 //! how a BRDF sample learns whether it reaches a light (then one shadow ray checks the way).
