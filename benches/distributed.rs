@@ -8,10 +8,10 @@
 //!    `Distributed` rendered alternately, 11 times each, median wall times and their ratio
 //!    (the images are checked bit-identical);
 //! 2. **Time against error**: the built-in Cornell box (all diffuse, one area light) at
-//!    256 × 256, RMSE against our own 1024-spp, 4-light-sample render, for 1–256 spp and
-//!    1 or 4 light samples; median of 3 runs (1 for 256 spp). Writes CSV (`spp,
-//!    light_samples, seconds, rmse, rmse_corrected`, the last with the reference's own noise
-//!    variance subtracted) to `target/bench/distributed.csv` and prints a Markdown table;
+//!    256 × 256, RMSE against our own 1024-spp, 4-light-sample render (two independent
+//!    halves, whose difference estimates its own noise), for 1–256 spp and 1 or 4 light
+//!    samples; median of 3 runs (1 for 256 spp). Writes CSV (`spp, light_samples, seconds,
+//!    rmse, rmse_corrected`, the last with the reference's own noise variance subtracted) to `target/bench/distributed.csv` and prints a Markdown table;
 //! 3. **Mitsuba 3**, if `target/peers/mitsuba_direct_ref.exr` and
 //!    `mitsuba_direct_256spp.exr` exist (`tools/peers/`): the per-channel means of our
 //!    reference against Mitsuba's converged one (the light's pixels, reference red ≥ 10, left
@@ -138,21 +138,33 @@ fn main() {
     let scene = with_size(&strahl::scene::presets::cornell_box(), SIZE);
     let geometry = strahl::geometry_of(&scene);
     let start = Instant::now();
-    let reference = distributed(1024, 4, 0x5eed_0000_1024).render(&scene, &geometry);
+    // Two independent halves of 512 spp × 4 light samples: their mean is the reference, and a
+    // quarter of the MSE between them its own noise (the films' variance of the mean treats
+    // jittered, stratified samples as independent and overstates it).
+    let half = |seed| {
+        distributed(512, 4, seed)
+            .render(&scene, &geometry)
+            .film
+            .to_image()
+    };
+    let (a, b) = (half(0x5eed_0000_0512), half(0x5eed_0001_0512));
     let reference_seconds = start.elapsed().as_secs_f64();
     let covered = strahl::area_light_pixels(&scene);
     let kept = covered.iter().filter(|c| !**c).count();
-    let film = &reference.film;
-    let mut noise = 0.0f64;
-    for y in 0..SIZE {
-        for x in 0..SIZE {
-            if !covered[(y * SIZE + x) as usize] {
-                noise += f64::from(film.variance_of_mean(x, y).element_sum());
-            }
-        }
-    }
-    let noise_mse = noise / (3 * kept) as f64;
-    let reference = film.to_image();
+    let noise_mse = Comparison::new(&a, &b)
+        .and_then(|c| c.excluding(&covered))
+        .expect("same size")
+        .mse()
+        / 4.0;
+    let reference = Image::from_pixels(
+        SIZE,
+        SIZE,
+        a.pixels()
+            .iter()
+            .zip(b.pixels())
+            .map(|(x, y)| 0.5 * (*x + *y))
+            .collect(),
+    );
 
     let mut rows = Vec::new();
     let mut ours_256 = None;
@@ -180,7 +192,7 @@ fn main() {
     let mut csv = String::from("spp,light_samples,seconds,rmse,rmse_corrected\n");
     let mut md = format!(
         "Distributed, Cornell box {SIZE}×{SIZE}, {kept} pixels (the light's excluded), \
-         reference 1024 spp × 4 light samples ({reference_seconds:.1} s, its own estimated \
+         reference 2 × 512 spp × 4 light samples ({reference_seconds:.1} s, its own estimated \
          RMSE {:.2e}); {} rayon threads\n\n\
          | spp | light samples | seconds | RMSE | RMSE − ref. noise | MSE × s |\n\
          | ---: | ---: | ---: | ---: | ---: | ---: |\n",
