@@ -43,9 +43,9 @@ fn sized(size: u32) -> Scene {
         .expect("valid")
 }
 
-fn config(patches: u32, method: FormFactorMethod, scene: &Scene) -> Radiosity {
+fn config(patches: u32, method: FormFactorMethod) -> Radiosity {
     Radiosity {
-        meshing: Meshing::for_patch_count(scene, patches),
+        meshing: Meshing::PatchCount(patches),
         form_factors: method,
         settings: Settings {
             solver: Solver::GaussSeidel,
@@ -100,7 +100,6 @@ fn methods() {
             rays: 4096,
             exact_emitters: true,
         },
-        &scene,
     );
     let (fine, fine_s) = timed(&scene, &fine_cfg, 1);
     let reference = display(&fine, &scene);
@@ -130,7 +129,7 @@ fn methods() {
     ];
     for (method, counts) in cases {
         for &n in counts {
-            let (s, total) = timed(&scene, &config(n, method, &scene), 3);
+            let (s, total) = timed(&scene, &config(n, method), 3);
             let e = error(&display(&s, &scene), &reference, &mask);
             let name = method.name();
             let (p, f, v) = (s.mesh.len(), s.form_factor_seconds, s.solve_seconds);
@@ -156,7 +155,6 @@ fn solvers() {
             rays: 1024,
             exact_emitters: true,
         },
-        &scene,
     );
     let mesh = base.mesh(&scene).expect("meshes");
     let geometry = strahl::bvh::Accelerator::new(mesh.primitives());
@@ -213,6 +211,7 @@ fn solvers() {
         rows_computed: 0,
         form_factor_seconds: 0.0,
         solve_seconds: 0.0,
+        unlit: None,
     };
     let reference = display(&as_solved(converged), &scene);
     let nnz = matrix.nnz() as u64;
@@ -287,7 +286,6 @@ fn mitsuba() {
                     rays: 1024,
                     exact_emitters: true,
                 },
-                &scene,
             )
         };
         let (s, total) = timed(&scene, &r, 3);

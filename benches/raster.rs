@@ -115,8 +115,10 @@ fn main() {
             let mut fragments = 0;
             pool.install(|| {
                 for _ in 0..RUNS {
+                    let lights = scene.point_sources();
                     let shader = SceneShader {
                         scene: &scene,
+                        lights: &lights,
                         shading: &p.shading,
                         eye: view.eye,
                     };

@@ -7,16 +7,15 @@
 //!   → viewing transform → clipping → rasterization + z-buffer → Phong shading → display
 //! ```
 //!
-//! `cargo run --release --example phong_zbuffer -- [SIZE] [OUT.png]`: the Cornell box with a
-//! point light where its area light is, of the light's on-axis radiant intensity L_e·A (point
-//! lights only: the rasterizer has no area lights and no shadows).
+//! `cargo run --release --example phong_zbuffer -- [SIZE] [OUT.png]`: the Cornell box. Its area
+//! light lights it as a point at the light's centroid with the light's radiant intensity
+//! `I(ω) = L_e A max(0, n · ω)` (the lecture's approximation, as for Whitted; no shadows).
 
 use std::{error::Error, path::PathBuf};
 
-use strahl::glam::Vec3;
 use strahl::io::image::{PngOptions, write_png};
 use strahl::raster::{Pipeline, Shading};
-use strahl::scene::{Light, presets};
+use strahl::scene::presets;
 
 fn main() -> Result<(), Box<dyn Error>> {
     let mut args = std::env::args().skip(1);
@@ -25,15 +24,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         args.next()
             .unwrap_or_else(|| "out/phong_zbuffer.png".into()),
     );
-    let cornell = presets::cornell_box();
-    let scene = cornell
-        .to_builder()
-        .camera(cornell.camera().with_resolution(size, size))
-        .light(Light::point(
-            Vec3::new(278.0, 540.0, 279.5),
-            Vec3::new(17.0, 12.0, 4.0) * 13650.0,
-        ))
-        .build()?;
+    let scene = presets::cornell_box().with_resolution(size, size)?;
     let render = Pipeline {
         shading: Shading::Phong,
         ..Pipeline::default()

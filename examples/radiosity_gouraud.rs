@@ -33,7 +33,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         .camera(cornell.camera().with_resolution(size, size))
         .build()?;
     let radiosity = Radiosity {
-        meshing: Meshing::for_patch_count(&scene, patches),
+        meshing: Meshing::PatchCount(patches),
         ..Radiosity::default()
     };
     let solved = strahl::solve_radiosity(&scene, &radiosity)?;

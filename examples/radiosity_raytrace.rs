@@ -36,7 +36,7 @@ fn main() -> Result<(), Box<dyn Error>> {
         .with_camera(spheres.camera().with_resolution(size, size))?;
     let pipeline = RadiosityTrace {
         radiosity: Radiosity {
-            meshing: Meshing::for_patch_count(&scene, patches),
+            meshing: Meshing::PatchCount(patches),
             ..Radiosity::default()
         },
         tracer: Distributed {

@@ -3,9 +3,12 @@
 //! Classic global illumination, fast and accurate: Whitted and distributed ray tracing, radiosity,
 //! the rasterization pipelines of the lecture, and their combination.
 //!
-//! This facade re-exports each crate of the workspace as a module, and [`glam`], the one vector
-//! library they all share. See `ARCHITECTURE.md` for the crate graph and for the map from lecture
-//! terms to names.
+//! This facade re-exports each crate of the workspace as a module, and
+//! [`glam`](https://docs.rs/glam/0.34), the one vector
+//! library they all share. See [`architecture`] for the crate graph and for the map from lecture
+//! terms to names. Every crate's docs name its items by the crate's own name
+//! (`strahl_scene::Scene`); through the facade the same item is `strahl::scene::Scene`, and
+//! `glam` is `strahl::glam`.
 //!
 //! | module | crate | what it holds |
 //! | --- | --- | --- |
@@ -28,16 +31,33 @@
 //! ```
 
 pub mod combined;
+pub mod paths;
 
 pub use glam;
+// Inlined, so that the facade's own page documents every crate under the names a user of the
+// facade writes (`strahl::scene::Scene`), and its search finds them.
+#[doc(inline)]
 pub use strahl_bvh as bvh;
+#[doc(inline)]
 pub use strahl_geometry as geometry;
+#[doc(inline)]
 pub use strahl_io as io;
+#[doc(inline)]
 pub use strahl_radiosity as radiosity;
+#[doc(inline)]
 pub use strahl_raster as raster;
+#[doc(inline)]
 pub use strahl_sampling as sampling;
+#[doc(inline)]
 pub use strahl_scene as scene;
+#[doc(inline)]
 pub use strahl_trace as trace;
+
+/// The architecture: the crate graph, the design rules, and the map from the lecture's terms
+/// to strahl's names (the repository's `ARCHITECTURE.md`).
+pub mod architecture {
+    #![doc = include_str!("../ARCHITECTURE.md")]
+}
 
 /// The geometry of `scene` behind the scene-level accelerator (brute force for a handful of
 /// primitives, else a BVH; moving primitives bounded by their swept boxes), in the order of
@@ -66,7 +86,7 @@ pub fn geometry_of(scene: &scene::Scene) -> bvh::Accelerator {
 /// ```
 /// use strahl::radiosity::{Meshing, Radiosity};
 /// let scene = strahl::scene::presets::cornell_box();
-/// let radiosity = Radiosity { meshing: Meshing::for_patch_count(&scene, 100), ..Radiosity::default() };
+/// let radiosity = Radiosity { meshing: Meshing::PatchCount(100), ..Radiosity::default() };
 /// let solved = strahl::solve_radiosity(&scene, &radiosity)?;
 /// assert!(solved.solution.converged);
 /// # Ok::<(), strahl::radiosity::RadiosityError>(())
@@ -84,43 +104,55 @@ pub fn solve_radiosity(
 }
 
 /// The pixels whose square an area light of `scene` touches at all (an 8 × 8 grid of eye rays
-/// per pixel against the lights alone): the mask that error measurements exclude, since a
-/// light's anti-aliased edge has a variance some 10³ times the rest of the image.
+/// per pixel through the lens centre at shutter open, against the emitters alone, so a light
+/// behind another object counts too): the mask that error measurements exclude. A light's
+/// pixels are some 10³ times brighter than the rest and their anti-aliased edges differ between
+/// any two renderers, so they swamp every metric: on the Cornell box at 256², a Whitted render
+/// (1 spp) against a distributed one (16 spp) has an RMSE of 0.142 over all pixels and 0.0062
+/// without the light's; at 64², as in the example below, 0.200 and 0.044.
 ///
 /// ```
-/// let scene = strahl::scene::presets::cornell_box();
-/// let scene = scene.clone().with_camera(scene.camera().with_resolution(32, 32)).unwrap();
+/// use strahl::scene::{Comparison, presets};
+/// use strahl::trace::{Distributed, Whitted};
+///
+/// let scene = presets::cornell_box().with_resolution(64, 64)?;
+/// let geometry = strahl::geometry_of(&scene);
+/// let whitted = Whitted::default().render(&scene, &geometry).film.to_image();
+/// let distributed = Distributed::default().render(&scene, &geometry).film.to_image();
 /// let mask = strahl::area_light_pixels(&scene);
-/// assert!(mask.iter().any(|&m| m) && mask.iter().filter(|&&m| m).count() < 32 * 32 / 10);
+/// let all = Comparison::new(&whitted, &distributed)?;
+/// let lit = all.excluding(&mask)?;
+/// assert!(lit.rmse() < all.rmse() / 4.0);
+/// # Ok::<(), Box<dyn std::error::Error>>(())
 /// ```
 #[must_use]
 pub fn area_light_pixels(scene: &scene::Scene) -> Vec<bool> {
+    let camera = scene.camera();
+    let (w, h) = (camera.width() as usize, camera.height() as usize);
     let lights = scene.area_lights();
-    let n = scene.camera().width() as usize * scene.camera().height() as usize;
-    let names: Vec<&str> = lights
-        .iter()
-        .map(|&k| scene.objects()[k].name.as_str())
+    let (primitives, owner, _) = scene.primitives();
+    let emitters: Vec<geometry::Primitive> = primitives
+        .into_iter()
+        .zip(owner)
+        .filter(|(_, o)| lights.contains(&(*o as usize)))
+        .map(|(p, _)| p)
         .collect();
-    if names.is_empty() {
-        return vec![false; n];
+    if emitters.is_empty() {
+        return vec![false; w * h];
     }
-    let Ok(alone) = scene
-        .to_builder()
-        .retain_objects(|o| names.contains(&o.name.as_str()))
-        .build()
-    else {
-        return vec![false; n];
-    };
-    let w = trace::Whitted {
-        samples_per_pixel: 64,
-        pattern: sampling::Pattern::Grid,
-        ..trace::Whitted::default()
-    };
-    let image = w.render(&alone, &geometry_of(&alone)).film.to_image();
-    image
-        .pixels()
-        .iter()
-        .map(|p| p.max_element() > 0.0)
+    let emitters = bvh::Accelerator::new(emitters);
+    let lens = glam::Vec2::splat(0.5);
+    (0..w * h)
+        .map(|i| {
+            let (x, y) = ((i % w) as f32, (i / w) as f32);
+            (0..64).any(|k| {
+                let film = glam::Vec2::new(
+                    x + ((k % 8) as f32 + 0.5) / 8.0,
+                    y + ((k / 8) as f32 + 0.5) / 8.0,
+                );
+                geometry::Intersect::intersect(&emitters, &camera.ray(film, lens, 0.0)).is_some()
+            })
+        })
         .collect()
 }
 

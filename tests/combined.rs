@@ -56,7 +56,7 @@ fn direct_part_is_the_distributed_image() {
     assert_eq!(direct, zero);
     let combined = RadiosityTrace {
         radiosity: Radiosity {
-            meshing: Meshing::for_patch_count(&scene, 300),
+            meshing: Meshing::PatchCount(300),
             ..Radiosity::default()
         },
         tracer: t,
@@ -83,7 +83,7 @@ fn direct_part_is_the_distributed_image() {
 fn indirect_lookup_interpolates_the_solution() {
     let scene = cornell(16);
     let r = Radiosity {
-        meshing: Meshing::for_patch_count(&scene, 200),
+        meshing: Meshing::PatchCount(200),
         ..Radiosity::default()
     };
     let solved = strahl::solve_radiosity(&scene, &r).unwrap();
@@ -120,7 +120,7 @@ fn indirect_lookup_interpolates_the_solution() {
 fn agrees_with_the_radiosity_pipeline_on_the_walls() {
     let scene = cornell(64);
     let radiosity = Radiosity {
-        meshing: Meshing::for_patch_count(&scene, 1000),
+        meshing: Meshing::PatchCount(1000),
         ..Radiosity::default()
     };
     let combined = RadiosityTrace {
@@ -194,7 +194,7 @@ fn mirror_and_glass_show_the_radiosity_lit_room() {
     let t = tracer(16);
     let combined = RadiosityTrace {
         radiosity: Radiosity {
-            meshing: Meshing::for_patch_count(&scene, 400),
+            meshing: Meshing::PatchCount(400),
             ..Radiosity::default()
         },
         tracer: t,

@@ -75,7 +75,8 @@ fn phong_raster_matches_whitted_direct_light() {
             Vec3::new(0.0, 0.0, 1.0),
             Vec3::Y,
             50.0,
-            [96, 64],
+            96,
+            64,
         ))
         .material(
             "a",
@@ -139,7 +140,8 @@ fn triangles_through_the_near_plane_render_like_the_tracer() {
         Vec3::new(0.0, -0.2, -1.0),
         Vec3::Y,
         60.0,
-        [96, 72],
+        96,
+        72,
     );
     let floor = Mesh::new(
         vec![

@@ -15,16 +15,25 @@
 //!
 //! Brute force itself is [`PrimitiveList`](strahl_geometry::PrimitiveList) in
 //! `strahl-geometry`. obvhs types never appear in this crate's API.
+//!
+//! **Paths.** This crate is also `strahl::bvh` in the facade crate `strahl`, and its
+//! examples' `strahl_bvh::…`, `strahl_scene::…` and `glam::…` are `strahl::bvh::…`,
+//! `strahl::scene::…` and `strahl::glam::…` there: a crate that depends on `strahl` alone
+//! writes those (the facade's [`paths` page](https://docs.rs/strahl/latest/strahl/paths/)
+//! has an example per crate).
 
 mod auto;
 mod build;
-mod bvh;
+pub mod bvh;
 mod counter;
-mod light_buffer;
-mod octree;
+pub mod light_buffer;
+pub mod octree;
 
 pub use auto::{Accelerator, BRUTE_FORCE_MAX_PRIMITIVES};
+#[doc(inline)]
 pub use bvh::{Bvh, Layout, Quality};
+#[doc(inline)]
 pub use light_buffer::LightBuffer;
+#[doc(inline)]
 pub use octree::{Octree, OctreeParams};
 pub use strahl_geometry::TraversalStats;

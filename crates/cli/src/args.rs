@@ -210,7 +210,8 @@ pub(crate) struct RenderArgs {
     /// Image height in pixels [default: the scene camera's].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
     pub(crate) height: Option<u32>,
-    /// Samples per pixel (at most 65536) [default: 1].
+    /// Samples per pixel (at most 65536) [default: 16 for distributed and radiosity-trace,
+    /// else 1].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_SPP)))]
     pub(crate) spp: Option<u32>,
     /// Where the samples go in the pixel: grid, random, jitter or poisson [default: grid for
@@ -235,8 +236,8 @@ pub(crate) struct RenderArgs {
     /// Split transmission by the Fresnel reflectance.
     #[arg(long)]
     pub(crate) fresnel: bool,
-    /// Distributed: light samples per shading point (each to one area light; to every one
-    /// with --light-selection all), 1 to 4096 [default: 1].
+    /// Distributed and radiosity-trace: light samples per shading point (each to one area
+    /// light; to every one with --light-selection all), 1 to 4096 [default: 1].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_LIGHT_SAMPLES)))]
     pub(crate) light_samples: Option<u32>,
     /// Distributed: the direct light of area lights by light samples, BRDF samples, or both
@@ -276,10 +277,10 @@ pub(crate) struct RenderArgs {
     /// Write the render statistics as JSON (rays by kind, stop reasons, time).
     #[arg(long, value_name = "FILE.json")]
     pub(crate) stats: Option<PathBuf>,
-    /// Radiosity: the largest patch area (scene units²) [default: about 2000 patches].
+    /// Radiosity: the largest patch area (scene units²) [default: --patches 2000].
     #[arg(long, value_parser = positive, conflicts_with = "patches")]
     pub(crate) patch_area: Option<f32>,
-    /// Radiosity: about this many patches [default: 2000].
+    /// Radiosity: about this many patches, whatever the scene's unit [default: 2000].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1_000_000))]
     pub(crate) patches: Option<u32>,
     /// Radiosity: how form factors are computed [default: raycast].
@@ -322,9 +323,15 @@ pub(crate) struct RenderArgs {
 }
 
 impl RenderArgs {
-    /// `--spp`, or its default.
+    /// `--spp`, or its default: the library's, 16 for the distributed tracer (alone or after
+    /// radiosity, `Distributed::default()`), else 1.
     pub(crate) fn spp(&self) -> u32 {
-        self.spp.unwrap_or(1)
+        self.spp.unwrap_or(match self.pipeline {
+            Pipeline::Distributed | Pipeline::RadiosityTrace => {
+                strahl::trace::Distributed::default().base.samples_per_pixel
+            }
+            _ => 1,
+        })
     }
 
     /// `--max-depth`, or its default.
@@ -376,6 +383,89 @@ impl RenderArgs {
         .into_iter()
         .filter_map(|(n, on)| on.then_some(n))
         .collect()
+    }
+}
+
+/// The pipelines that take each render flag that is not for every pipeline.
+const FLAG_PIPELINES: &[(&str, &[Pipeline])] = {
+    use Pipeline::{Distributed as D, Radiosity as R, RadiosityTrace as RT, Whitted as W};
+    &[
+        ("--adaptive", &[W, D]),
+        ("--adaptive-threshold", &[W, D]),
+        ("--adaptive-depth", &[W, D]),
+        ("--ray-tree", &[W, D]),
+        ("--max-depth", &[W, D, RT]),
+        ("--min-weight", &[W, D, RT]),
+        ("--fresnel", &[W, D, RT]),
+        ("--light-samples", &[D, RT]),
+        ("--direct", &[D, RT]),
+        ("--light-selection", &[D, RT]),
+        ("--emitter-sampling", &[D, RT]),
+        ("--aperture-radius", &[D, RT]),
+        ("--focus-distance", &[D, RT]),
+        ("--shutter", &[D, RT]),
+        ("--patch-area", &[R, RT]),
+        ("--patches", &[R, RT]),
+        ("--form-factors", &[R, RT]),
+        ("--hemicube-resolution", &[R, RT]),
+        ("--ff-rays", &[R, RT]),
+        ("--raycast-emitters", &[R, RT]),
+        ("--ff-points", &[R, RT]),
+        ("--solver", &[R, RT]),
+        ("--tolerance", &[R, RT]),
+        ("--max-iterations", &[R, RT]),
+        ("--no-reciprocity", &[R, RT]),
+        ("--radiosity-out", &[R, RT]),
+    ]
+};
+
+impl RenderArgs {
+    /// Checks that every flag given is one `--pipeline` takes: otherwise one line naming the
+    /// flags and the pipelines that take them, e.g. `--light-samples needs --pipeline
+    /// distributed or radiosity-trace, not --pipeline whitted`.
+    pub(crate) fn check_pipeline(&self) -> Result<(), String> {
+        let given: Vec<&str> = self
+            .tracer_flags()
+            .into_iter()
+            .chain(self.radiosity_flags())
+            .collect();
+        let mut groups: Vec<(&[Pipeline], Vec<&str>)> = Vec::new();
+        for (flag, takers) in FLAG_PIPELINES {
+            if !given.contains(flag) || takers.contains(&self.pipeline) {
+                continue;
+            }
+            match groups.iter_mut().find(|(t, _)| t == takers) {
+                Some((_, flags)) => flags.push(flag),
+                None => groups.push((takers, vec![flag])),
+            }
+        }
+        if groups.is_empty() {
+            return Ok(());
+        }
+        let parts: Vec<String> = groups
+            .iter()
+            .map(|(takers, flags)| {
+                let names: Vec<&str> = takers.iter().map(|p| p.name()).collect();
+                let names = match names.split_last() {
+                    Some((last, [])) => (*last).to_string(),
+                    Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+                    None => String::new(),
+                };
+                let verb = if flags.len() == 1 { "needs" } else { "need" };
+                format!("{} {verb} --pipeline {names}", flags.join(", "))
+            })
+            .collect();
+        let hint = match self.pipeline {
+            Pipeline::Whitted => {
+                " (Whitted has a pinhole camera, no shutter and no area-light sampling)"
+            }
+            _ => "",
+        };
+        Err(format!(
+            "{}, not --pipeline {}{hint}",
+            parts.join("; "),
+            self.pipeline.name()
+        ))
     }
 }
 

@@ -4,19 +4,18 @@
 //! Error: the mean absolute error over pixels and channels divided by the reference's mean
 //! (`MAE / mean`), the pixels the area lights touch excluded (their edges dominate otherwise).
 //! Time: the wall time of one run, everything included (meshing, form factors, BVH, render).
-//! The rasterizer's pipelines have no area lights: they get a point light at each area light's
-//! centre of its on-axis intensity `L_e·A` (as the `gouraud_zbuffer` example).
+//! The rasterizer's pipelines light with every light as a point, as Whitted does: an area light
+//! as a point at its centroid with the light's radiant intensity `L_e Σ A max(0, n · ω)`
+//! ([`strahl::scene::Scene::point_sources`]), and no shadows.
 
 use std::fmt::Write as _;
 use std::time::Instant;
 
 use strahl::combined::RadiosityTrace;
-use strahl::geometry::Primitive;
-use strahl::glam::Vec3;
 use strahl::radiosity::{Meshing, Radiosity, display};
 use strahl::raster::{Pipeline as Raster, Shading};
 use strahl::sampling::{Pattern, PixelPattern};
-use strahl::scene::{Comparison, Image, Light, Scene};
+use strahl::scene::{Comparison, Image, Scene};
 use strahl::trace::{Distributed, Whitted};
 
 use crate::args::CompareArgs;
@@ -72,30 +71,7 @@ fn tracer(spp: u32) -> Distributed {
     }
 }
 
-/// The scene with a point light for each area light (for the rasterizer).
-fn with_point_lights(scene: &Scene) -> Result<Scene, Failure> {
-    let (prims, owner, _) = scene.primitives();
-    let mut b = scene.to_builder();
-    for k in scene.area_lights() {
-        let o = &scene.objects()[k];
-        let (mut centre, mut area, mut normal) = (Vec3::ZERO, 0.0, Vec3::ZERO);
-        for (p, _) in prims.iter().zip(&owner).filter(|(_, o)| **o as usize == k) {
-            if let Primitive::Triangle(t) = p {
-                centre += t.area() * t.centroid();
-                area += t.area();
-                normal += t.cross();
-            }
-        }
-        if area > 0.0 {
-            let material = scene.material(o.material);
-            let below = centre / area + normal.normalize_or_zero() * 1e-3;
-            b = b.light(Light::point(below, material.emission * area));
-        }
-    }
-    b.build().map_err(|e| Failure(e.to_string()))
-}
-
-fn render(run: Run, scene: &Scene, raster_scene: &Scene) -> Result<Image, Failure> {
+fn render(run: Run, scene: &Scene) -> Result<Image, Failure> {
     let samples = |spp: u32| (spp > 1).then(|| PixelPattern::new(Pattern::Jittered, spp, 0));
     Ok(match run {
         Run::Gouraud(spp) | Run::Phong(spp) => {
@@ -109,7 +85,7 @@ fn render(run: Run, scene: &Scene, raster_scene: &Scene) -> Result<Image, Failur
                 samples: samples(spp),
                 ..Raster::default()
             }
-            .render(raster_scene)?
+            .render(scene)?
             .image
         }
         Run::Whitted(spp) => {
@@ -130,7 +106,7 @@ fn render(run: Run, scene: &Scene, raster_scene: &Scene) -> Result<Image, Failur
             .to_image(),
         Run::Radiosity(patches) => {
             let r = Radiosity {
-                meshing: Meshing::for_patch_count(scene, patches),
+                meshing: Meshing::PatchCount(patches),
                 ..Radiosity::default()
             };
             let solved = strahl::solve_radiosity(scene, &r)?;
@@ -142,7 +118,7 @@ fn render(run: Run, scene: &Scene, raster_scene: &Scene) -> Result<Image, Failur
         }
         Run::RadiosityTrace(patches, spp) => {
             let radiosity = Radiosity {
-                meshing: Meshing::for_patch_count(scene, patches),
+                meshing: Meshing::PatchCount(patches),
                 ..Radiosity::default()
             };
             RadiosityTrace {
@@ -261,10 +237,7 @@ pub(crate) fn run(a: &CompareArgs) -> Result<(), Failure> {
         .as_ref()
         .map_or(a.size.unwrap_or(128), Image::width);
     let height = reference_file.as_ref().map_or(size, Image::height);
-    let scene = scene
-        .clone()
-        .with_camera(scene.camera().with_resolution(size, height))?;
-    let raster_scene = with_point_lights(&scene)?;
+    let scene = scene.with_resolution(size, height)?;
     let (reference, what) = match reference_file {
         Some(r) => (
             r,
@@ -276,7 +249,7 @@ pub(crate) fn run(a: &CompareArgs) -> Result<(), Failure> {
             let (p, s) = if a.quick { (200, 4) } else { (10_000, 256) };
             eprintln!("rendering the reference: radiosity + ray tracing, {p} patches, {s} spp");
             (
-                render(Run::RadiosityTrace(p, s), &scene, &raster_scene)?,
+                render(Run::RadiosityTrace(p, s), &scene)?,
                 format!("strahl's radiosity + ray tracing, {p} patches, {s} spp"),
             )
         }
@@ -316,7 +289,7 @@ pub(crate) fn run(a: &CompareArgs) -> Result<(), Failure> {
     let mut rows = Vec::new();
     for run in runs {
         let t = Instant::now();
-        let image = render(run, &scene, &raster_scene)?;
+        let image = render(run, &scene)?;
         let seconds = t.elapsed().as_secs_f64();
         let c = Comparison::new(&image, &reference)?.excluding(&mask)?;
         let (e, rmse) = (c.mae_relative_to_mean(), c.rmse());

@@ -82,6 +82,23 @@ fn create_parent(path: &Path) -> Result<(), Failure> {
     }
 }
 
+/// Says on stderr that the render is black for lack of light, if it is (the library reports
+/// it in the render's statistics).
+fn warn_unlit(pipeline: &str, unlit: Option<strahl::scene::Unlit>) {
+    if let Some(u) = unlit {
+        eprintln!("warning: --pipeline {pipeline}: {u}");
+    }
+}
+
+/// `unlit` as a JSON value, as `strahl::trace::RenderStats::to_json` writes it.
+fn unlit_json(unlit: Option<strahl::scene::Unlit>) -> &'static str {
+    match unlit {
+        None => "null",
+        Some(strahl::scene::Unlit::NoLight) => "\"no_light\"",
+        Some(strahl::scene::Unlit::PointLightsOnly { .. }) => "\"point_lights_only\"",
+    }
+}
+
 /// Writes `text` to `path`, creating its folder.
 fn write_text(path: &Path, text: &str) -> Result<(), Failure> {
     create_parent(path)?;
@@ -104,13 +121,49 @@ fn usage_line(rendered: &str) -> String {
     }
 }
 
+/// Flags users try that strahl names otherwise, with the flag they mean.
+const SYNONYMS: &[(&str, &str)] = &[
+    ("--samples", "--spp"),
+    ("--samples-per-pixel", "--spp"),
+    ("--sample-count", "--spp"),
+    ("--output", "--out"),
+    ("-o", "--out"),
+    ("--resolution", "--width W --height H"),
+    ("--size", "--width W --height H"),
+    ("--depth", "--max-depth"),
+    ("--bounces", "--max-depth"),
+    ("--renderer", "--pipeline"),
+    ("--integrator", "--pipeline"),
+    ("--jobs", "--threads"),
+];
+
+/// A clap usage error on one line. An unknown flag that is a known synonym gets "did you mean"
+/// instead of clap's tip to pass it as a value after `--`, which no strahl command takes.
+fn usage_message(e: &clap::Error) -> String {
+    use clap::error::{ContextKind, ContextValue, ErrorKind};
+    let line = usage_line(&e.render().to_string());
+    if e.kind() != ErrorKind::UnknownArgument {
+        return line;
+    }
+    let Some(ContextValue::String(arg)) = e.get(ContextKind::InvalidArg) else {
+        return line;
+    };
+    let flag = arg.split('=').next().unwrap_or(arg);
+    let head = line.split("; tip:").next().unwrap_or(&line).to_string();
+    match SYNONYMS.iter().find(|(s, _)| *s == flag) {
+        Some((_, meant)) => format!("{head}; did you mean {meant}? (see --help)"),
+        None if line.contains("-- ") => format!("{head}; see --help for the flags"),
+        None => line,
+    }
+}
+
 fn main() -> ExitCode {
     let cli = match Cli::try_parse() {
         Ok(cli) => cli,
         // Help and version go to stdout as clap prints them.
         Err(e) if !e.use_stderr() => e.exit(),
         Err(e) => {
-            eprintln!("strahl: {}", usage_line(&e.render().to_string()));
+            eprintln!("strahl: {}", usage_message(&e));
             return ExitCode::from(2);
         }
     };

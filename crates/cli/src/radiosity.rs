@@ -17,7 +17,7 @@ use crate::render::{Format, json_str, pattern, refocused, resized, whitted, writ
 use crate::{Failure, create_parent, load_scene, write_text};
 
 /// The configuration the flags describe.
-fn config(a: &RenderArgs, scene: &Scene) -> Result<Radiosity, Failure> {
+fn config(a: &RenderArgs) -> Result<Radiosity, Failure> {
     let method = a.form_factors.unwrap_or(FormFactorArg::Raycast);
     for (flag, given, wanted) in [
         (
@@ -48,6 +48,12 @@ fn config(a: &RenderArgs, scene: &Scene) -> Result<Radiosity, Failure> {
             )));
         }
     }
+    // Every flag not given keeps the library's default (`Radiosity::default()`).
+    let d = Radiosity::default();
+    let default_rays = match d.form_factors {
+        FormFactorMethod::RayCast { rays, .. } => rays,
+        _ => 1024,
+    };
     let form_factors = match method {
         FormFactorArg::Analytic => FormFactorMethod::Analytic {
             points: a
@@ -58,18 +64,20 @@ fn config(a: &RenderArgs, scene: &Scene) -> Result<Radiosity, Failure> {
             resolution: a.hemicube_resolution.unwrap_or(64),
         },
         FormFactorArg::Raycast => FormFactorMethod::RayCast {
-            rays: a.ff_rays.unwrap_or(1024),
+            rays: a.ff_rays.unwrap_or(default_rays),
             exact_emitters: !a.raycast_emitters,
         },
     };
-    let solver = match a.solver.unwrap_or(SolverArg::GaussSeidel) {
-        SolverArg::Jacobi => Solver::Jacobi,
-        SolverArg::GaussSeidel => Solver::GaussSeidel,
-        SolverArg::Progressive => Solver::Progressive,
+    let solver = match a.solver {
+        None => d.settings.solver,
+        Some(SolverArg::Jacobi) => Solver::Jacobi,
+        Some(SolverArg::GaussSeidel) => Solver::GaussSeidel,
+        Some(SolverArg::Progressive) => Solver::Progressive,
     };
-    let meshing = match a.patch_area {
-        Some(area) => Meshing::for_patch_area(area),
-        None => Meshing::for_patch_count(scene, a.patches.unwrap_or(2000)),
+    let meshing = match (a.patch_area, a.patches) {
+        (Some(area), _) => Meshing::for_patch_area(area),
+        (None, Some(n)) => Meshing::PatchCount(n),
+        (None, None) => d.meshing,
     };
     Ok(Radiosity {
         meshing,
@@ -77,13 +85,13 @@ fn config(a: &RenderArgs, scene: &Scene) -> Result<Radiosity, Failure> {
         reciprocity: !a.no_reciprocity,
         settings: Settings {
             solver,
-            tolerance: a.tolerance.unwrap_or(1e-4),
+            tolerance: a.tolerance.unwrap_or(d.settings.tolerance),
             max_iterations: a
                 .max_iterations
                 .unwrap_or(if solver == Solver::Progressive {
                     100_000
                 } else {
-                    200
+                    d.settings.max_iterations
                 }),
         },
         seed: a.seed,
@@ -127,7 +135,7 @@ fn stats_json(
          \"tolerance\": {}, \"max_iterations\": {}, \"rows_computed\": {}, \
          \"form_factor_seconds\": {}, \"solve_seconds\": {}, \"render_seconds\": {render_seconds}, \
          \"wall_seconds\": {wall}, \"iterations\": {}, \"converged\": {}, \"residual\": {}, \
-         \"history\": [{history}]{extra}}}\n",
+         \"history\": [{history}], \"unlit\": {}{extra}}}\n",
         a.pipeline.name(),
         json_str(name),
         a.spp(),
@@ -143,25 +151,19 @@ fn stats_json(
         s.solution.history.len().saturating_sub(1),
         s.solution.converged,
         s.solution.history.last().map_or(0.0, |i| i.residual),
+        crate::unlit_json(s.unlit),
     )
 }
 
 /// `strahl render --pipeline radiosity`.
 pub(crate) fn run(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
-    let mut given = a.tracer_flags();
-    given.retain(|f| *f != "--spp" && *f != "--pattern");
-    if !given.is_empty() {
-        return Err(Failure(format!(
-            "{} need a ray tracer (--pipeline whitted or distributed), not --pipeline radiosity",
-            given.join(", ")
-        )));
-    }
     let format = Format::of(&a.out)?;
     let (scene, name) = load_scene(a.scene.as_deref())?;
     let scene = resized(scene, a)?;
-    let radiosity = config(a, &scene)?;
+    let radiosity = config(a)?;
     point_light_note(&scene, "radiosity");
     let solved = strahl::solve_radiosity(&scene, &radiosity)?;
+    crate::warn_unlit("radiosity", solved.unlit);
     let samples = (a.spp() > 1 || a.pattern.is_some())
         .then(|| PixelPattern::new(pattern(a), a.spp(), a.seed));
     let t = Instant::now();
@@ -209,36 +211,25 @@ pub(crate) fn run(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
 /// `strahl render --pipeline radiosity-trace`: the radiosity pass, then the distributed tracer
 /// with its indirect light.
 pub(crate) fn run_trace(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
-    for (flag, given) in [
-        ("--adaptive", a.adaptive),
-        ("--ray-tree", a.ray_tree.is_some()),
-    ] {
-        if given {
-            return Err(Failure(format!(
-                "{flag} needs --pipeline whitted or distributed, not --pipeline radiosity-trace"
-            )));
-        }
-    }
     let format = Format::of(&a.out)?;
     let (scene, name) = load_scene(a.scene.as_deref())?;
     let scene = refocused(resized(scene, a)?, a)?;
-    let radiosity = config(a, &scene)?;
+    let radiosity = config(a)?;
     point_light_note(&scene, "radiosity-trace");
-    let mut base = whitted(a);
-    if a.spp.is_none() {
-        base.samples_per_pixel = 16;
-        base.pattern = a.pattern.unwrap_or(strahl::sampling::Pattern::Jittered);
-    }
+    let base = whitted(a);
     let combined = RadiosityTrace {
         radiosity,
         tracer: Distributed {
             base,
-            light_samples: a.light_samples.unwrap_or(2),
+            light_samples: a
+                .light_samples
+                .unwrap_or(Distributed::default().light_samples),
             stratified: true,
             direct: crate::render::direct(a),
         },
     };
     let result = combined.render(&scene)?;
+    crate::warn_unlit("radiosity-trace", result.render.stats.unlit);
     write_image(a, format, &result.render.film.to_image())?;
     let solved = &result.solved;
     if let Some(path) = &a.radiosity_out {
@@ -283,10 +274,11 @@ fn write_mesh(path: &std::path::Path, solved: &Solved, exposure: f32) -> Result<
         .map_err(|e| Failure(format!("{}: {e}", path.display())))
 }
 
-/// Radiosity knows only emitting surfaces: say so when the scene has point lights.
+/// Radiosity knows only emitting surfaces: say so when the scene has point lights as well
+/// (with point lights only, `--pipeline radiosity` warns that the image is black).
 fn point_light_note(scene: &Scene, pipeline: &str) {
     let n = scene.lights().len();
-    if n == 0 {
+    if n == 0 || (pipeline == "radiosity" && !scene.features().area_lights) {
         return;
     }
     let what = if pipeline == "radiosity" {

@@ -119,7 +119,9 @@ impl Tracer {
         match a.pipeline {
             Pipeline::Distributed => Self::Distributed(Distributed {
                 base: whitted(a),
-                light_samples: a.light_samples.unwrap_or(1),
+                light_samples: a
+                    .light_samples
+                    .unwrap_or(Distributed::default().light_samples),
                 stratified: true,
                 direct: direct(a),
             }),
@@ -166,22 +168,6 @@ impl Tracer {
             Self::Distributed(d) => d.render_with(scene, geometry, control),
         }
     }
-}
-
-/// The distributed tracer's flags that were given, by name.
-fn distributed_flags(a: &RenderArgs) -> Vec<&'static str> {
-    [
-        ("--light-samples", a.light_samples.is_some()),
-        ("--direct", a.direct.is_some()),
-        ("--light-selection", a.light_selection.is_some()),
-        ("--emitter-sampling", a.emitter_sampling.is_some()),
-        ("--aperture-radius", a.aperture_radius.is_some()),
-        ("--focus-distance", a.focus_distance.is_some()),
-        ("--shutter", a.shutter.is_some()),
-    ]
-    .into_iter()
-    .filter_map(|(n, on)| on.then_some(n))
-    .collect()
 }
 
 /// The scene with `--aperture-radius`, `--focus-distance` and `--shutter` applied to its
@@ -380,28 +366,19 @@ fn raster_stats_json(a: &RenderArgs, scene: &Scene, name: &str, s: &Stats, wall:
     .join(", ");
     format!(
         "{{\"pipeline\": \"{}\", \"scene\": {}, \"width\": {}, \"height\": {}, \
-         \"spp\": {}, \"pattern\": \"{}\", \"wall_seconds\": {wall}, {counts}}}\n",
+         \"spp\": {}, \"pattern\": \"{}\", \"wall_seconds\": {wall}, {counts}, \"unlit\": {}}}\n",
         a.pipeline.name(),
         json_str(name),
         scene.camera().width(),
         scene.camera().height(),
         a.spp(),
         pattern(a).name(),
+        crate::unlit_json(s.unlit),
     )
 }
 
 /// `strahl render --pipeline gouraud|phong`: the rasterizer.
 fn raster(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
-    let mut given = a.tracer_flags();
-    // Supersampling is the rasterizer's too.
-    given.retain(|f| *f != "--spp" && *f != "--pattern");
-    if !given.is_empty() {
-        return Err(Failure(format!(
-            "{} need a ray tracer (--pipeline whitted or distributed), not --pipeline {}",
-            given.join(", "),
-            a.pipeline.name()
-        )));
-    }
     let format = Format::of(&a.out)?;
     let (scene, name) = load_scene(a.scene.as_deref())?;
     let scene = resized(scene, a)?;
@@ -421,6 +398,7 @@ fn raster(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
     let t = Instant::now();
     let render = pipeline.render(&scene)?;
     let wall = t.elapsed().as_secs_f64();
+    crate::warn_unlit(a.pipeline.name(), render.stats.unlit);
     write_image(a, format, &render.image)?;
     if let Some(path) = &a.stats {
         write_text(
@@ -443,27 +421,14 @@ fn raster(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
 /// `strahl render`.
 pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
     let start = Instant::now();
-    let radiosity_flags = a.radiosity_flags();
+    a.check_pipeline().map_err(Failure)?;
     if a.pipeline == Pipeline::Radiosity {
         return crate::radiosity::run(a, start);
     } else if a.pipeline == Pipeline::RadiosityTrace {
         return crate::radiosity::run_trace(a, start);
-    } else if !radiosity_flags.is_empty() {
-        return Err(Failure(format!(
-            "{} need --pipeline radiosity, not --pipeline {}",
-            radiosity_flags.join(", "),
-            a.pipeline.name()
-        )));
     }
     if !a.pipeline.is_tracer() {
         return raster(a, start);
-    }
-    let given = distributed_flags(a);
-    if a.pipeline == Pipeline::Whitted && !given.is_empty() {
-        return Err(Failure(format!(
-            "{} need --pipeline distributed (Whitted has a pinhole camera and no shutter)",
-            given.join(", ")
-        )));
     }
     let format = Format::of(&a.out)?;
     let obj = a.ray_tree.map(|_| obj_path(&a.ray_tree_out)).transpose()?;
@@ -510,6 +475,7 @@ pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
             .install(|| trace(&scene, &tracer, a))?,
     };
 
+    crate::warn_unlit(a.pipeline.name(), out.render.stats.unlit);
     let image = out.render.film.to_image();
     write_image(a, format, &image)?;
     if let Some(path) = &a.stats {

@@ -225,11 +225,12 @@ fn distributed_stats_count_the_samples_the_scene_needs() {
     assert_eq!(shutter(&j), [0.0, 0.0]);
     // One light point per shading point (one per eye ray at most: no mirrors, one light, K
     // = 1); a shadow ray for each that faces the light, so never more shadow rays than points.
-    let (light, shadow) = (
+    let (light, shadow, eye) = (
         drawn["light"].as_u64().unwrap(),
         j["rays"]["shadow"].as_u64().unwrap(),
+        j["pixel_samples"].as_u64().unwrap(),
     );
-    assert!(light <= 256 && shadow <= light, "{j}");
+    assert!(light <= eye && shadow <= light, "{j}");
     // A lens: one lens point per pixel sample.
     for spp in [1u64, 3] {
         let s = spp.to_string();

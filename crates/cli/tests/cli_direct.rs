@@ -145,7 +145,7 @@ fn the_flags_are_errors_where_they_mean_nothing() {
             &["render", "--width", "4", "--height", "4", flag[0], flag[1]],
         ));
         assert!(
-            err.contains(&format!("{} need --pipeline distributed", flag[0])),
+            err.contains(&format!("{} needs --pipeline distributed", flag[0])),
             "{err}"
         );
         let err = one_line_error(&strahl(

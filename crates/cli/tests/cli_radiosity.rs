@@ -66,7 +66,7 @@ fn radiosity_flags_elsewhere_are_one_line_errors() {
     for (args, needle) in [
         (
             &["render", "--pipeline", "phong", "--ff-rays", "4"][..],
-            "--pipeline radiosity",
+            "--ff-rays needs --pipeline radiosity or radiosity-trace, not --pipeline phong",
         ),
         (&["render", "--solver", "jacobi"], "--pipeline radiosity"),
         (
@@ -83,7 +83,19 @@ fn radiosity_flags_elsewhere_are_one_line_errors() {
         ),
         (
             &["render", "--pipeline", "radiosity", "--max-depth", "2"],
-            "ray tracer",
+            "--max-depth needs --pipeline whitted, distributed or radiosity-trace, not --pipeline radiosity",
+        ),
+        (
+            &["render", "--pipeline", "radiosity", "--light-samples", "2"],
+            "--light-samples needs --pipeline distributed or radiosity-trace, not --pipeline radiosity",
+        ),
+        (
+            &["render", "--pipeline", "whitted", "--light-samples", "2"],
+            "--light-samples needs --pipeline distributed or radiosity-trace, not --pipeline whitted",
+        ),
+        (
+            &["render", "--pipeline", "radiosity-trace", "--adaptive"],
+            "--adaptive needs --pipeline whitted or distributed, not --pipeline radiosity-trace",
         ),
     ] {
         let err = one_line_error(&strahl(&d, args));
@@ -160,7 +172,7 @@ fn compare_writes_table_and_plot() {
 }
 
 /// Radiosity knows only emitting surfaces: a scene lit by a point light renders black by
-/// radiosity, with a note on stderr saying why (not silently).
+/// radiosity, with a warning on stderr saying why (not silently).
 #[test]
 fn radiosity_notes_ignored_point_lights() {
     let d = dir("radiosity-point");
@@ -203,7 +215,10 @@ intensity = [10, 10, 10]
     );
     let err = stderr(&o);
     assert!(
-        err.contains("ignores the scene's 1 point light(s)"),
+        err.contains(
+            "warning: --pipeline radiosity: radiosity uses emitting surfaces only, and the \
+             scene's lights are 1 point light: the image will be black"
+        ),
         "{err}"
     );
 }

@@ -36,6 +36,12 @@
 //! let blocked = at.spawn_to(Vec3::new(-27.0, 10.0, 0.0));
 //! assert!(scene.occluded(&blocked));
 //! ```
+//!
+//! **Paths.** This crate is also `strahl::geometry` in the facade crate `strahl`, and its
+//! examples' `strahl_geometry::…`, `strahl_scene::…` and `glam::…` are `strahl::geometry::…`,
+//! `strahl::scene::…` and `strahl::glam::…` there: a crate that depends on `strahl` alone
+//! writes those (the facade's [`paths` page](https://docs.rs/strahl/latest/strahl/paths/)
+//! has an example per crate).
 
 mod aabb;
 mod closest;
@@ -46,12 +52,12 @@ mod intersect;
 mod primitive;
 mod quad;
 mod ray;
-mod ray_aabb;
-mod ray_disk;
-mod ray_quad;
-mod ray_sphere;
-mod ray_triangle;
-mod spawn;
+pub mod ray_aabb;
+pub mod ray_disk;
+pub mod ray_quad;
+pub mod ray_sphere;
+pub mod ray_triangle;
+pub mod spawn;
 mod sphere;
 mod stats;
 mod triangle;
@@ -65,8 +71,11 @@ pub use intersect::Intersect;
 pub use primitive::{Primitive, PrimitiveList};
 pub use quad::Quad;
 pub use ray::Ray;
+#[doc(inline)]
 pub use ray_aabb::gamma;
+#[doc(inline)]
 pub use ray_triangle::WatertightRay;
+#[doc(inline)]
 pub use spawn::{SHADOW_EPSILON, SurfacePoint, offset_ray_origin};
 pub use sphere::Sphere;
 pub use stats::TraversalStats;

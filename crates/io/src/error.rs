@@ -1,7 +1,4 @@
-//! Errors of loading and saving, arranged by who is at fault (as in the `image` crate): the
-//! environment (the file cannot be read or written), the file (it is malformed or says
-//! something invalid), or strahl (it does not support what the file uses). Every message names
-//! the file, and where it can the table or object and the key.
+//! Errors of loading and saving ([`LoadError`]).
 
 use std::path::PathBuf;
 
@@ -9,6 +6,11 @@ use strahl_scene::SceneError;
 use thiserror::Error;
 
 /// A scene or image file that could not be loaded or saved.
+///
+/// The variants are arranged by who is at fault (as in the `image` crate): the environment
+/// (the file cannot be read or written), the file (it is malformed or says something invalid),
+/// or strahl (it does not support what the file uses). Every message names the file, and where
+/// it can the table or object and the key.
 #[derive(Debug, Error)]
 #[non_exhaustive]
 pub enum LoadError {

@@ -238,7 +238,7 @@ pub fn read_exr(path: impl AsRef<Path>) -> Result<Image, ImageError> {
 /// The transfer function from linear values to the encoded values of an 8-bit file.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Transfer {
-    /// The sRGB OETF of IEC 61966-2-1 (see the module docs): what viewers expect of a PNG.
+    /// The sRGB OETF of IEC 61966-2-1 (see the [module docs](self)): what viewers expect of a PNG.
     #[default]
     Srgb,
     /// No transfer function: the byte is the linear value times 255.

@@ -73,14 +73,16 @@ pub const OBJ_RESOLUTION: [u32; 2] = [512, 512];
 /// if one is too large; [`LoadError::Syntax`] (with the line) for a statement that cannot be
 /// parsed; [`LoadError::Invalid`] for a value out of range (the table is `line N` or
 /// `newmtl NAME`, the key the statement); [`LoadError::Scene`] if there is no surface.
-pub fn load_obj(path: &Path) -> Result<Scene, LoadError> {
+pub fn load_obj(path: impl AsRef<Path>) -> Result<Scene, LoadError> {
+    let path = path.as_ref();
     let parsed = parse(path, true)?;
     let mut builder = Scene::builder().camera(Camera::new(
         Vec3::Z,
         Vec3::ZERO,
         Vec3::Y,
         40.0,
-        OBJ_RESOLUTION,
+        OBJ_RESOLUTION[0],
+        OBJ_RESOLUTION[1],
     ));
     let mut names: Vec<String> = Vec::new();
     let context = format!("material library of {}", path.display());
@@ -119,7 +121,7 @@ pub fn load_obj(path: &Path) -> Result<Scene, LoadError> {
         source,
     };
     let scene = builder.build().map_err(scene_err)?;
-    let camera = Camera::framing(scene.bounds(), OBJ_RESOLUTION);
+    let camera = Camera::framing(scene.bounds(), OBJ_RESOLUTION[0], OBJ_RESOLUTION[1]);
     scene.with_camera(camera).map_err(scene_err)
 }
 

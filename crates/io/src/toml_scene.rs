@@ -69,7 +69,7 @@ const TOP: &str = "top level";
 /// Loads the TOML scene file `path` (mesh paths in it are relative to its folder).
 ///
 /// ```no_run
-/// let scene = strahl_io::load_toml("tests/scenes/cornell-box/scene.toml".as_ref())?;
+/// let scene = strahl_io::load_toml("tests/scenes/cornell-box/scene.toml")?;
 /// assert_eq!(scene.primitive_count(), 38);
 /// # Ok::<(), strahl_io::LoadError>(())
 /// ```
@@ -80,7 +80,8 @@ const TOP: &str = "top level";
 /// [`LoadError::Syntax`] for malformed TOML (or OBJ); [`LoadError::Invalid`] naming the table
 /// and key for a wrong value; [`LoadError::Scene`] if the scene fails validation as a whole
 /// (e.g. it has no surface).
-pub fn load_toml(path: &Path) -> Result<Scene, LoadError> {
+pub fn load_toml(path: impl AsRef<Path>) -> Result<Scene, LoadError> {
+    let path = path.as_ref();
     let bytes = read_file(path)?;
     let text = String::from_utf8(bytes).map_err(|e| LoadError::Syntax {
         path: path.to_path_buf(),
@@ -113,17 +114,18 @@ pub fn load_toml(path: &Path) -> Result<Scene, LoadError> {
 /// material = "grey"
 /// translate = [0, 1, 0]
 /// "#;
-/// let scene = strahl_io::parse_toml(text, "inline.toml".as_ref())?;
+/// let scene = strahl_io::parse_toml(text, "inline.toml")?;
 /// assert_eq!(scene.primitive_count(), 1);
 /// let bad = text.replace("0.5, 0.5, 0.5", "1.0, 0.5, 0.5");
-/// let err = strahl_io::parse_toml(&bad, "inline.toml".as_ref()).unwrap_err();
+/// let err = strahl_io::parse_toml(&bad, "inline.toml").unwrap_err();
 /// assert!(err.to_string().contains("[material.grey] diffuse"));
 /// # Ok::<(), strahl_io::LoadError>(())
 /// ```
 ///
 /// # Errors
 /// As [`load_toml`].
-pub fn parse_toml(text: &str, path: &Path) -> Result<Scene, LoadError> {
+pub fn parse_toml(text: &str, path: impl AsRef<Path>) -> Result<Scene, LoadError> {
+    let path = path.as_ref();
     let root: Table = text
         .parse()
         .map_err(|e: toml::de::Error| LoadError::Syntax {
@@ -227,7 +229,7 @@ fn camera(t: &Tbl<'_>) -> Result<Camera, LoadError> {
     if aperture > 0.0 && focus.is_none() {
         return Err(t.err("focus_distance", "required when aperture_radius > 0"));
     }
-    let mut camera = Camera::new(position, look_at, up, fov, resolution);
+    let mut camera = Camera::new(position, look_at, up, fov, resolution[0], resolution[1]);
     if aperture > 0.0 || focus.is_some() {
         camera = camera.with_thin_lens(aperture, focus.unwrap_or(0.0));
     }

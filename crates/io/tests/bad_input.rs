@@ -386,7 +386,7 @@ fn an_absurd_mesh_path_is_an_io_error() {
     let base = std::fs::read_to_string(Path::new(DIR).join("base.toml")).unwrap();
     let long = "x/".repeat(5000) + "mesh.obj";
     let text = base.replace("quad.obj", &long);
-    let e = strahl_io::parse_toml(&text, &Path::new(DIR).join("long.toml")).unwrap_err();
+    let e = strahl_io::parse_toml(&text, Path::new(DIR).join("long.toml")).unwrap_err();
     assert!(matches!(e, LoadError::Io { .. }), "{e}");
 }
 

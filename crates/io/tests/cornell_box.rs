@@ -28,7 +28,7 @@ const OBJECTS: [(&str, usize, f64); 8] = [
 
 #[test]
 fn counts_areas_and_light_match_the_readme() {
-    let scene = load_toml(SCENE.as_ref()).unwrap();
+    let scene = load_toml(SCENE).unwrap();
     assert_eq!(scene.objects().len(), 8);
     assert_eq!(scene.primitive_count(), 38);
     assert_eq!(scene.dropped_triangles(), 0);
@@ -61,7 +61,7 @@ fn counts_areas_and_light_match_the_readme() {
 
 #[test]
 fn camera_as_given() {
-    let scene = load_toml(SCENE.as_ref()).unwrap();
+    let scene = load_toml(SCENE).unwrap();
     let c = scene.camera();
     assert_eq!(c.position, Vec3::new(278.0, 273.0, -800.0));
     assert_eq!(c.look_at, Vec3::new(278.0, 273.0, 0.0));
@@ -77,13 +77,13 @@ fn camera_as_given() {
 
 #[test]
 fn equals_the_preset() {
-    let scene = load_toml(SCENE.as_ref()).unwrap();
+    let scene = load_toml(SCENE).unwrap();
     assert_eq!(scene, presets::cornell_box());
 }
 
 #[test]
 fn thin_lens_variant() {
-    let scene = load_toml(SCENE_DOF.as_ref()).unwrap();
+    let scene = load_toml(SCENE_DOF).unwrap();
     let c = scene.camera();
     assert_eq!(c.aperture_radius, 20.0);
     assert_eq!(c.focus_distance, 1000.0);
@@ -96,12 +96,22 @@ fn thin_lens_variant() {
 #[test]
 fn load_scene_dispatches_by_extension() {
     assert_eq!(
-        strahl_io::load_scene(SCENE.as_ref()).unwrap(),
+        strahl_io::load_scene(SCENE).unwrap(),
         presets::cornell_box()
     );
     // A glTF goes to the glTF loader (here: the file is missing).
-    let e = strahl_io::load_scene("model.GLTF".as_ref()).unwrap_err();
+    let e = strahl_io::load_scene("model.GLTF").unwrap_err();
     assert!(matches!(e, strahl_io::LoadError::Io { .. }), "{e}");
-    let e = strahl_io::load_scene("scene.txt".as_ref()).unwrap_err();
+    let e = strahl_io::load_scene("scene.txt").unwrap_err();
     assert!(matches!(e, strahl_io::LoadError::Unsupported { .. }), "{e}");
+    // A directory is named as one, whatever its name ends in.
+    let dir = std::env::temp_dir().join(format!("strahl-dir-{}.toml", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let e = strahl_io::load_scene(&dir).unwrap_err();
+    std::fs::remove_dir(&dir).unwrap();
+    assert!(matches!(e, strahl_io::LoadError::Io { .. }), "{e}");
+    assert!(
+        e.to_string().contains("a directory, not a scene file"),
+        "{e}"
+    );
 }

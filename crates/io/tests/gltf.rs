@@ -101,7 +101,7 @@ fn write_reference(test: &str) -> std::path::PathBuf {
 
 #[test]
 fn reference_scene_transforms() {
-    let (scene, report) = load_gltf_with_report(&write_reference("transforms")).unwrap();
+    let (scene, report) = load_gltf_with_report(write_reference("transforms")).unwrap();
     assert!(
         report.skipped.is_empty() && report.ignored.is_empty(),
         "{report:?}"
@@ -135,7 +135,7 @@ fn reference_scene_transforms() {
 
 #[test]
 fn reference_scene_camera_and_light() {
-    let scene = load_gltf(&write_reference("camera")).unwrap();
+    let scene = load_gltf(write_reference("camera")).unwrap();
     let cam = scene.camera();
     close_v(cam.position, [0.0, 1.0, 5.0]);
     let q = camera_rotation();
@@ -158,7 +158,7 @@ fn reference_scene_camera_and_light() {
 /// Each mapped field against the module docs' table, computed in f64.
 #[test]
 fn reference_scene_materials() {
-    let scene = load_gltf(&write_reference("materials")).unwrap();
+    let scene = load_gltf(write_reference("materials")).unwrap();
     let close1 = |a: f32, b: f64| assert!((f64::from(a) - b).abs() < 1e-6, "{a} vs {b}");
     let close3 = |a: Vec3, b: V| (0..3).for_each(|i| close1(a[i], b[i]));
     let f0 = |ior: f64| ((ior - 1.0) / (ior + 1.0)).powi(2);

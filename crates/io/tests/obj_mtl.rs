@@ -28,7 +28,7 @@ fn mesh<'a>(scene: &'a Scene, object: &str) -> &'a Mesh {
 
 #[test]
 fn every_mtl_key_and_illum_model_maps_as_documented() {
-    let scene = load_obj(&data("materials.obj")).unwrap();
+    let scene = load_obj(data("materials.obj")).unwrap();
     let v = Vec3::new;
     let s = Vec3::splat;
     let expect = [
@@ -101,7 +101,7 @@ fn every_mtl_key_and_illum_model_maps_as_documented() {
 
 #[test]
 fn polygons_are_fan_triangulated() {
-    let scene = load_obj(&data("polygons.obj")).unwrap();
+    let scene = load_obj(data("polygons.obj")).unwrap();
     let quad = mesh(&scene, "quad");
     let pentagon = mesh(&scene, "pentagon");
     assert_eq!((quad.len(), pentagon.len()), (2, 3));
@@ -144,7 +144,7 @@ fn a_toml_mesh_keeps_the_file_layout() {
         mesh = "polygons.obj"
         material = "grey"
     "#;
-    let scene = parse_toml(text, &data("inline.toml")).unwrap();
+    let scene = parse_toml(text, data("inline.toml")).unwrap();
     let m = mesh(&scene, "both");
     assert_eq!(m.positions.len(), 9);
     assert_eq!(m.positions[6], Vec3::new(4.5, 1.0, 0.0));
@@ -159,7 +159,7 @@ fn zero_area_triangles_are_dropped_and_counted() {
     let text = std::fs::read_to_string(data("bad/base.toml"))
         .unwrap()
         .replace("quad.obj", "../with_degenerate.obj");
-    let scene = parse_toml(&text, &data("bad/base.toml")).unwrap();
+    let scene = parse_toml(&text, data("bad/base.toml")).unwrap();
     assert_eq!(scene.dropped_triangles(), 1);
     assert_eq!(mesh(&scene, "floor").len(), 1);
     assert_eq!(mesh(&scene, "floor").area(), 0.5);
@@ -168,7 +168,7 @@ fn zero_area_triangles_are_dropped_and_counted() {
 #[test]
 fn the_framing_camera_sees_the_whole_bounding_box() {
     for file in ["materials.obj", "polygons.obj"] {
-        let scene = load_scene(&data(file)).unwrap();
+        let scene = load_scene(data(file)).unwrap();
         let c = scene.camera();
         assert_eq!(c.resolution, OBJ_RESOLUTION);
         let (right, up, view) = c.frame();

@@ -60,7 +60,8 @@ fn scene() -> Scene {
         Vec3::new(0.0, 0.5, 0.3),
         Vec3::new(0.0, 1.0, 0.1),
         37.25,
-        [320, 200],
+        320,
+        200,
     )
     .with_thin_lens(0.05, 7.3)
     .with_shutter(0.25, 0.75);
@@ -154,18 +155,12 @@ fn unused_vertices_and_any_vertex_order_survive() {
         vec![[0, 2, 1], [1, 2, 4]],
     );
     let scene = Scene::builder()
-        .camera(Camera::new(
-            Vec3::Z * 5.0,
-            Vec3::ZERO,
-            Vec3::Y,
-            40.0,
-            [8, 8],
-        ))
+        .camera(Camera::new(Vec3::Z * 5.0, Vec3::ZERO, Vec3::Y, 40.0, 8, 8))
         .material("grey", Material::diffuse(Vec3::splat(0.5)))
         .object(ObjectDesc::mesh("tris", mesh.clone(), "grey"))
         .build()
         .unwrap();
-    let back = load_toml(&write_toml(&scene, &dir.0, "s").unwrap()).unwrap();
+    let back = load_toml(write_toml(&scene, &dir.0, "s").unwrap()).unwrap();
     assert_eq!(back, scene);
     assert_eq!(back.objects()[0].shape, Shape::Mesh(mesh));
 }
@@ -201,7 +196,7 @@ fn scale_then_translate() {
         scale = 2
         translate = [1, 0, 0]
     "#;
-    let scene = parse_toml(text, &dir.0.join("inline.toml")).unwrap();
+    let scene = parse_toml(text, dir.0.join("inline.toml")).unwrap();
     let Shape::Mesh(m) = &scene.objects()[0].shape else {
         panic!("not a mesh")
     };

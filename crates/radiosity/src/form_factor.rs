@@ -16,7 +16,7 @@
 //!
 //! Rows are computed in parallel (feature `parallel`) and each row is a pure function of the
 //! mesh, the method and the seed, so the matrix is the same for any thread count. It is stored
-//! as a [`CsrMatrix`] (row `i` holds the `Fᵢⱼ`; zeros left out).
+//! as a [`CsrMatrix`](https://docs.rs/nalgebra-sparse/0.10/nalgebra_sparse/csr/struct.CsrMatrix.html) (row `i` holds the `Fᵢⱼ`; zeros left out).
 
 use glam::{Vec2, Vec3};
 use nalgebra_sparse::{CooMatrix, CsrMatrix};

@@ -114,7 +114,7 @@ impl Hemicube {
         let mut sums = vec![0.0_f64; mesh.len()];
         let mut touched = Vec::new();
         for (dir, up, side) in faces {
-            let camera = Camera::new(eye, eye + dir, up, 90.0, [r, r]);
+            let camera = Camera::new(eye, eye + dir, up, 90.0, r, r);
             let view = View::new(&camera, near, far);
             let (cr, cu, cw) = camera.frame();
             let geometry = front_end(&view, std::slice::from_ref(batch), &Ids, false);

@@ -29,7 +29,7 @@
 //!
 //! let scene = presets::cornell_box();
 //! let radiosity = Radiosity {
-//!     meshing: Meshing::for_patch_count(&scene, 60),
+//!     meshing: Meshing::PatchCount(60),
 //!     form_factors: FormFactorMethod::RayCast { rays: 256, exact_emitters: true },
 //!     ..Radiosity::default()
 //! };
@@ -41,6 +41,12 @@
 //! assert!(solved.solution.radiosity.iter().any(|b| b.y > 0.0));
 //! # Ok::<(), strahl_radiosity::RadiosityError>(())
 //! ```
+//!
+//! **Paths.** This crate is also `strahl::radiosity` in the facade crate `strahl`, and its
+//! examples' `strahl_radiosity::…`, `strahl_scene::…` and `glam::…` are `strahl::radiosity::…`,
+//! `strahl::scene::…` and `strahl::glam::…` there: a crate that depends on `strahl` alone
+//! writes those (the facade's [`paths` page](https://docs.rs/strahl/latest/strahl/paths/)
+//! has an example per crate).
 
 pub mod analytic;
 pub mod closed_form;
@@ -52,11 +58,14 @@ mod radiosity;
 pub mod raycast;
 pub mod solve;
 
+#[doc(inline)]
 pub use form_factor::{
     FormFactorMethod, FormFactors, enforce_reciprocity, reciprocity_error, row_sums,
 };
+#[doc(inline)]
 pub use mesh::{Meshing, Patch, PatchMesh};
 pub use radiosity::{Radiosity, Solved};
+#[doc(inline)]
 pub use solve::{Iteration, Settings, Solution, SolveError, Solver};
 
 use glam::Vec3;

@@ -32,26 +32,39 @@ pub const MAX_PATCHES: usize = 1 << 18;
 
 /// How finely surfaces are cut.
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Meshing {
-    /// The longest a patch's side may be (scene units).
-    pub max_edge: f32,
+pub enum Meshing {
+    /// About this many patches over the scene's surface area `A`: patches of at most
+    /// `√(A / count)` a side, whatever the scene's unit (the real count is somewhat higher, as
+    /// faces round their grids up: 2645 on the Cornell box for 2000).
+    PatchCount(u32),
+    /// Patches of at most this many scene units a side.
+    MaxEdge(f32),
+}
+
+impl Default for Meshing {
+    /// About 2000 patches ([`Meshing::PatchCount`]), scale-free.
+    fn default() -> Self {
+        Self::PatchCount(2000)
+    }
 }
 
 impl Meshing {
     /// Patches of about `area` each (`max_edge = √area`).
     #[must_use]
     pub fn for_patch_area(area: f32) -> Self {
-        Self {
-            max_edge: area.sqrt(),
-        }
+        Self::MaxEdge(area.sqrt())
     }
 
-    /// About `count` patches over the scene's surface area `A` (`max_edge = √(A / count)`);
-    /// the real count is somewhat higher, as faces round their grids up.
+    /// The longest side a patch of `scene` may have.
     #[must_use]
-    pub fn for_patch_count(scene: &Scene, count: u32) -> Self {
-        let area: f32 = scene.objects().iter().map(|o| o.area()).sum();
-        Self::for_patch_area(area / count.max(1) as f32)
+    pub fn max_edge(&self, scene: &Scene) -> f32 {
+        match *self {
+            Self::MaxEdge(e) => e,
+            Self::PatchCount(count) => {
+                let area: f32 = scene.objects().iter().map(|o| o.area()).sum();
+                (area / count.max(1) as f32).sqrt()
+            }
+        }
     }
 }
 
@@ -85,18 +98,25 @@ pub struct PatchMesh {
     pub emission: Vec<Vec3>,
     /// The vertices of each object of the scene, in order.
     pub object_vertices: Vec<Range<u32>>,
+    /// The scene's point lights, which radiosity ignores (it knows emitting surfaces only);
+    /// counted for [`crate::Solved::unlit`].
+    pub point_lights: usize,
 }
 
 impl PatchMesh {
     /// Meshes `scene` with `meshing`.
     ///
     /// # Errors
-    /// [`RadiosityError::Meshing`] for a non-finite or non-positive `max_edge` or more than
+    /// [`RadiosityError::Meshing`] for a non-finite or non-positive `max_edge`, a patch count
+    /// of 0 or more than
     /// [`MAX_PATCHES`] patches; [`RadiosityError::Reflectance`] for a diffuse reflectance of 1
     /// or more (the system would not converge); [`RadiosityError::Emission`] for a negative or
     /// non-finite emission.
     pub fn new(scene: &Scene, meshing: &Meshing) -> Result<Self, RadiosityError> {
-        let h = meshing.max_edge;
+        if *meshing == Meshing::PatchCount(0) {
+            return Err(RadiosityError::Meshing("a patch count of 0".into()));
+        }
+        let h = meshing.max_edge(scene);
         if !(h.is_finite() && h > 0.0) {
             return Err(RadiosityError::Meshing(format!(
                 "max_edge must be finite and positive, got {h}"
@@ -108,6 +128,7 @@ impl PatchMesh {
             reflectance: Vec::new(),
             emission: Vec::new(),
             object_vertices: Vec::new(),
+            point_lights: scene.lights().len(),
         };
         for (index, object) in scene.objects().iter().enumerate() {
             let material = scene.material(object.material);

@@ -5,7 +5,7 @@ use std::time::Instant;
 use glam::Vec3;
 use nalgebra_sparse::CsrMatrix;
 use strahl_geometry::Intersect;
-use strahl_scene::Scene;
+use strahl_scene::{Scene, Unlit};
 
 use crate::RadiosityError;
 use crate::form_factor::{FormFactorMethod, FormFactors, enforce_reciprocity};
@@ -33,11 +33,13 @@ pub struct Radiosity {
 }
 
 impl Default for Radiosity {
-    /// Patches of at most 40 units a side, 1024 rays per patch, reciprocity enforced,
-    /// Gauss–Seidel to a relative residual of 10⁻⁴ in at most 200 sweeps.
+    /// About 2000 patches whatever the scene's unit ([`Meshing::default`]), ray-cast form
+    /// factors with 1024 rays per patch ([`FormFactorMethod::default`]), reciprocity enforced,
+    /// Gauss–Seidel to a relative residual of 10⁻⁴ in at most 200 sweeps, seed 0. The
+    /// command-line tool's `--pipeline radiosity` has the same defaults.
     fn default() -> Self {
         Self {
-            meshing: Meshing { max_edge: 40.0 },
+            meshing: Meshing::default(),
             form_factors: FormFactorMethod::default(),
             reciprocity: true,
             settings: Settings {
@@ -66,6 +68,10 @@ pub struct Solved {
     pub form_factor_seconds: f64,
     /// Seconds spent solving (for progressive refinement, shooting minus its form factors).
     pub solve_seconds: f64,
+    /// Set when no patch emits ([`Scene::unlit`] with
+    /// [`LightUse::Emitters`](strahl_scene::LightUse::Emitters)): every
+    /// radiosity is 0 and the image is black but for the background.
+    pub unlit: Option<Unlit>,
 }
 
 impl Radiosity {
@@ -87,6 +93,7 @@ impl Radiosity {
         mesh: PatchMesh,
         geometry: &dyn Intersect,
     ) -> Result<Solved, RadiosityError> {
+        let unlit = unlit(&mesh);
         let ff = FormFactors::new(&mesh, geometry, self.form_factors, self.seed);
         let areas: Vec<f32> = mesh.patches.iter().map(|p| p.area).collect();
         if self.settings.solver == Solver::Progressive && !self.reciprocity {
@@ -119,6 +126,7 @@ impl Radiosity {
                 rows_computed: rows,
                 form_factor_seconds: ff_seconds,
                 solve_seconds: total - ff_seconds,
+                unlit,
             });
         }
         let t = Instant::now();
@@ -146,7 +154,21 @@ impl Radiosity {
             form_factors: Some(matrix),
             form_factor_seconds: ff_seconds,
             solve_seconds,
+            unlit,
         })
+    }
+}
+
+/// Why `mesh` will solve to black, if it will: no patch emits.
+fn unlit(mesh: &PatchMesh) -> Option<Unlit> {
+    if mesh.emission.iter().any(|e| e.max_element() > 0.0) {
+        None
+    } else if mesh.point_lights > 0 {
+        Some(Unlit::PointLightsOnly {
+            count: mesh.point_lights,
+        })
+    } else {
+        Some(Unlit::NoLight)
     }
 }
 

@@ -1,7 +1,7 @@
 //! Progressive refinement ("shooting", Cohen, Chen, Wallace and Greenberg 1988): Southwell
 //! iteration on the radiosity system, one shooter's row at a time, with the ambient term for
 //! display. [`shoot`] takes the rows on demand; [`super::solve`] with
-//! [`Solver::Progressive`](super::Solver::Progressive) feeds it the rows of a matrix.
+// [`Solver::Progressive`](super::Solver::Progressive) feeds it the rows of a matrix.
 
 use glam::DVec3;
 use glam::Vec3;

@@ -65,7 +65,7 @@ pub use shoot::shoot;
 #[derive(Clone, Copy, Debug)]
 pub struct System<'a> {
     /// `n × n`; row `i` holds the gathering form factors `Fᵢⱼ ∈ [0, 1]` (no
-    /// diagonal for planar patches), column indices sorted as [`CsrMatrix`] keeps them.
+    /// diagonal for planar patches), column indices sorted as [`CsrMatrix`](https://docs.rs/nalgebra-sparse/0.10/nalgebra_sparse/csr/struct.CsrMatrix.html) keeps them.
     pub form_factors: &'a CsrMatrix<f32>,
     /// Patch areas `Aᵢ ≥ 0` (m²).
     pub areas: &'a [f32],
@@ -250,7 +250,7 @@ impl System<'_> {
     }
 }
 
-/// Solves `system` with the method of `settings` (see the module docs).
+/// Solves `system` with the method of `settings` (see the [module docs](self)).
 ///
 /// If nothing is emitted (`Σᵢ Aᵢ‖Eᵢ‖₁ = 0`) it returns `B = E` at once, which is
 /// zero except on emitting patches of zero area, and reports convergence.

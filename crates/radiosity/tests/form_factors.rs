@@ -16,7 +16,7 @@ use strahl_scene::Scene;
 
 /// `F_ab` of the objects "a" → "b": `Σ_{i∈a} (Aᵢ/A_a) Σ_{j∈b} Fᵢⱼ`.
 fn f_ab(scene: &Scene, max_edge: f32, method: FormFactorMethod) -> f64 {
-    let mesh = PatchMesh::new(scene, &Meshing { max_edge }).expect("meshes");
+    let mesh = PatchMesh::new(scene, &Meshing::MaxEdge(max_edge)).expect("meshes");
     let geometry = PrimitiveList::new(mesh.primitives());
     let m = FormFactors::new(&mesh, &geometry, method, 1).matrix();
     let area_a: f64 = mesh
@@ -137,7 +137,7 @@ fn hemicube_against_centre_point_and_area_values() {
 #[test]
 fn closed_enclosure_rows_sum_to_one() {
     let scene = cube(builder(), "grey");
-    let mesh = PatchMesh::new(&scene, &Meshing { max_edge: 0.5 }).expect("meshes");
+    let mesh = PatchMesh::new(&scene, &Meshing::MaxEdge(0.5)).expect("meshes");
     assert_eq!(mesh.len(), 24);
     let geometry = PrimitiveList::new(mesh.primitives());
     let areas: Vec<f32> = mesh.patches.iter().map(|p| p.area).collect();
@@ -171,7 +171,7 @@ fn closed_enclosure_rows_sum_to_one() {
 #[test]
 fn identical_for_any_thread_count() {
     let scene = cube(builder(), "grey");
-    let mesh = PatchMesh::new(&scene, &Meshing { max_edge: 0.5 }).expect("meshes");
+    let mesh = PatchMesh::new(&scene, &Meshing::MaxEdge(0.5)).expect("meshes");
     let geometry = PrimitiveList::new(mesh.primitives());
     for method in [
         FormFactorMethod::Analytic { points: 2 },
@@ -216,7 +216,7 @@ fn raycast_with_exact_emitters() {
         ))
         .build()
         .expect("valid");
-    let mesh = PatchMesh::new(&scene, &Meshing { max_edge: 2.0 }).expect("meshes");
+    let mesh = PatchMesh::new(&scene, &Meshing::MaxEdge(2.0)).expect("meshes");
     let geometry = PrimitiveList::new(mesh.primitives());
     let want = parallel_rectangles(1.0, 1.0, 1.0);
     let method = FormFactorMethod::RayCast {

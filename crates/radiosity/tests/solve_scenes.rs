@@ -46,7 +46,7 @@ fn furnace_every_solver() {
         "furnace",
     );
     let base = Radiosity {
-        meshing: Meshing { max_edge: 0.34 },
+        meshing: Meshing::MaxEdge(0.34),
         form_factors: FormFactorMethod::Analytic { points: 4 },
         reciprocity: false,
         ..Radiosity::default()
@@ -103,7 +103,7 @@ fn furnace_every_solver() {
 fn solvers_agree_on_the_cornell_box() {
     let scene = presets::cornell_box();
     let base = Radiosity {
-        meshing: Meshing::for_patch_count(&scene, 300),
+        meshing: Meshing::PatchCount(300),
         form_factors: FormFactorMethod::RayCast {
             rays: 512,
             exact_emitters: true,
@@ -154,7 +154,7 @@ fn energy_is_conserved() {
     let scene = presets::cornell_box();
     let r = with_solver(
         Radiosity {
-            meshing: Meshing::for_patch_count(&scene, 200),
+            meshing: Meshing::PatchCount(200),
             form_factors: FormFactorMethod::RayCast {
                 rays: 512,
                 exact_emitters: true,
@@ -198,7 +198,7 @@ fn energy_is_conserved() {
 fn meshing_of_the_cornell_box() {
     let scene = presets::cornell_box();
     let max_edge = 60.0;
-    let mesh = PatchMesh::new(&scene, &Meshing { max_edge }).expect("meshes");
+    let mesh = PatchMesh::new(&scene, &Meshing::MaxEdge(max_edge)).expect("meshes");
     for (k, o) in scene.objects().iter().enumerate() {
         let a: f32 = mesh
             .patches
@@ -234,11 +234,11 @@ fn meshing_of_the_cornell_box() {
         ones.iter()
             .all(|v| (*v - Vec3::ONE).abs().max_element() < 1e-6)
     );
-    let finer = PatchMesh::new(&scene, &Meshing { max_edge: 30.0 }).expect("meshes");
+    let finer = PatchMesh::new(&scene, &Meshing::MaxEdge(30.0)).expect("meshes");
     assert!(finer.len() > 3 * mesh.len());
-    let bad = PatchMesh::new(&scene, &Meshing { max_edge: 0.0 });
+    let bad = PatchMesh::new(&scene, &Meshing::MaxEdge(0.0));
     assert!(bad.unwrap_err().to_string().contains("max_edge"));
-    let absurd = PatchMesh::new(&scene, &Meshing { max_edge: 1e-3 });
+    let absurd = PatchMesh::new(&scene, &Meshing::MaxEdge(1e-3));
     assert!(absurd.unwrap_err().to_string().contains("patches"));
 }
 
@@ -254,7 +254,7 @@ fn display_and_ply() {
         .build()
         .expect("valid");
     let r = Radiosity {
-        meshing: Meshing::for_patch_count(&scene, 150),
+        meshing: Meshing::PatchCount(150),
         form_factors: FormFactorMethod::RayCast {
             rays: 256,
             exact_emitters: true,

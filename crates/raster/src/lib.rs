@@ -26,7 +26,7 @@
 //! use strahl_scene::{Camera, Light, Material, ObjectDesc, Scene};
 //!
 //! let scene = Scene::builder()
-//!     .camera(Camera::new(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO, Vec3::Y, 40.0, [32, 24]))
+//!     .camera(Camera::new(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO, Vec3::Y, 40.0, 32, 24))
 //!     .material("grey", Material::diffuse(Vec3::splat(0.5)))
 //!     .object(ObjectDesc::sphere("ball", Vec3::ZERO, 0.5, "grey"))
 //!     .light(Light::point(Vec3::new(1.0, 1.0, 3.0), Vec3::splat(10.0)))
@@ -38,6 +38,12 @@
 //! assert!(render.stats.triangles_culled > 0);
 //! # Ok::<(), Box<dyn std::error::Error>>(())
 //! ```
+//!
+//! **Paths.** This crate is also `strahl::raster` in the facade crate `strahl`, and its
+//! examples' `strahl_raster::…`, `strahl_scene::…` and `glam::…` are `strahl::raster::…`,
+//! `strahl::scene::…` and `strahl::glam::…` there: a crate that depends on `strahl` alone
+//! writes those (the facade's [`paths` page](https://docs.rs/strahl/latest/strahl/paths/)
+//! has an example per crate).
 
 pub mod back;
 pub mod clip;
@@ -49,10 +55,17 @@ pub mod shade;
 pub mod shader;
 pub mod view;
 
+#[doc(inline)]
 pub use clip::{ATTRS, ClipOutcome, Vertex, clip_triangle};
+#[doc(inline)]
 pub use front::{Batch, Geometry, ScreenTriangle, ShadedMesh};
+#[doc(inline)]
 pub use pipeline::{Pipeline, PipelineError, Render, Stats};
+#[doc(inline)]
 pub use raster::{DepthBuffer, Fragment, ItemBuffer, PixelRect, ScreenVertex, rasterize};
+#[doc(inline)]
 pub use shade::{SceneShader, Shading, local_model};
+#[doc(inline)]
 pub use shader::{ShadeInput, Shader};
+#[doc(inline)]
 pub use view::View;

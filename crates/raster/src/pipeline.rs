@@ -24,7 +24,7 @@ use std::ops::AddAssign;
 
 use glam::Vec3;
 use strahl_sampling::PixelPattern;
-use strahl_scene::{Image, Scene};
+use strahl_scene::{Image, LightUse, Scene, Unlit};
 
 use crate::back::back_end;
 use crate::front::{Batch, Geometry, front_end, traverse};
@@ -85,6 +85,9 @@ pub struct Stats {
     pub fragments_shaded: usize,
     /// Fragments that failed the depth test.
     pub depth_failures: usize,
+    /// Set by [`Pipeline::render`] when the scene has no light to shade with
+    /// ([`Scene::unlit`]): the image is black but for emitters and the background.
+    pub unlit: Option<Unlit>,
 }
 
 impl AddAssign for Stats {
@@ -99,6 +102,7 @@ impl AddAssign for Stats {
         self.fragments += o.fragments;
         self.fragments_shaded += o.fragments_shaded;
         self.depth_failures += o.depth_failures;
+        self.unlit = self.unlit.or(o.unlit);
     }
 }
 
@@ -182,12 +186,19 @@ impl Pipeline {
             check_baked(scene, &batches, colours)?;
         }
         let view = View::for_bounds(scene.camera(), scene.bounds());
+        let lights = scene.point_sources();
         let shader = SceneShader {
             scene,
+            lights: &lights,
             shading: &self.shading,
             eye: view.eye,
         };
-        Ok(self.draw(&view, &batches, &shader, scene.background()))
+        let mut render = self.draw(&view, &batches, &shader, scene.background());
+        // Baked colours bring their own light.
+        if !matches!(self.shading, Shading::Baked(_)) {
+            render.stats.unlit = scene.unlit(LightUse::All);
+        }
+        Ok(render)
     }
 
     /// Renders `scene` from its camera with a user's `shader` in place of the built-in

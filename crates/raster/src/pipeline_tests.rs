@@ -19,13 +19,7 @@ fn quad(z: f32, half: f32) -> Mesh {
 }
 
 fn camera() -> Camera {
-    Camera::new(
-        Vec3::new(0.2, -0.1, 3.0),
-        Vec3::ZERO,
-        Vec3::Y,
-        50.0,
-        [40, 30],
-    )
+    Camera::new(Vec3::new(0.2, -0.1, 3.0), Vec3::ZERO, Vec3::Y, 50.0, 40, 30)
 }
 
 fn base() -> SceneBuilder {
@@ -156,6 +150,7 @@ fn flat_and_gouraud_against_local_model() {
         .expect("valid scene");
     let mesh = quad(0.0, 1.0);
     let m = scene.material(0);
+    let lights = scene.point_sources();
     let eye = camera().position;
     let render = |shading| {
         Pipeline {
@@ -177,9 +172,9 @@ fn flat_and_gouraud_against_local_model() {
         }
         let face = mesh.indices[id as usize].map(|k| mesh.positions[k as usize]);
         let centroid = (face[0] + face[1] + face[2]) / 3.0;
-        let want = local_model(&scene, m, centroid, Vec3::Z, eye);
+        let want = local_model(&lights, scene.ambient(), m, centroid, Vec3::Z, eye);
         assert!((flat.image.pixels()[i] - want).abs().max_element() < 1e-6);
-        let at = face.map(|p| local_model(&scene, m, p, Vec3::Z, eye));
+        let at = face.map(|p| local_model(&lights, scene.ambient(), m, p, Vec3::Z, eye));
         let (lo, hi) = (at[0].min(at[1]).min(at[2]), at[0].max(at[1]).max(at[2]));
         let g = gouraud.image.pixels()[i];
         assert!(

@@ -134,7 +134,8 @@ fn perspective_correct_interpolation() {
         Vec3::new(0.0, 0.0, -5.0),
         Vec3::Y,
         60.0,
-        [48, 32],
+        48,
+        32,
     );
     let view = View::new(&cam, 0.1, 100.0);
     let world = Triangle::new(
@@ -239,7 +240,7 @@ fn depth_and_item_buffers() {
 /// inside the screen (clipping at the viewport's sides changes no coverage).
 #[test]
 fn clipping_preserves_coverage() {
-    let cam = Camera::new(Vec3::ZERO, Vec3::NEG_Z, Vec3::Y, 45.0, [40, 30]);
+    let cam = Camera::new(Vec3::ZERO, Vec3::NEG_Z, Vec3::Y, 45.0, 40, 30);
     let view = View::new(&cam, 0.1, 50.0);
     let world = [
         Vec3::new(-9.0, -1.0, -5.0),

@@ -8,9 +8,12 @@
 //! f_s(cos α) = kₛ (n_s + 2)/(2π) · cosⁿˢ α,   cos α = (2 (n · l) n − l) · v
 //! ```
 //!
-//! with `l` the unit direction to a point light of intensity `I` at distance `r`, `L_a` the
-//! scene's ambient term and `L_e` the emission ([`Material::diffuse_brdf`],
-//! [`Material::phong_brdf`]). Point lights only, no shadows.
+//! with `l` the unit direction to a light of intensity `I` at distance `r`, `L_a` the scene's
+//! ambient term and `L_e` the emission ([`Material::diffuse_brdf`], [`Material::phong_brdf`]).
+//! No shadows. The lights are the scene's [`PointSource`]s, as for the Whitted tracer: the
+//! point lights, and each emitting object (area light) in the lecture's approximation, a point
+//! at its centroid with the emitter's radiant intensity `I(ω) = L_e Σᵢ Aᵢ max(0, nᵢ · ω)`
+//! ([`Scene::point_sources`]), so a scene lit by area lights only is lit here too.
 //!
 //! Shading modes (Gouraud 1971; Phong 1975): [`Shading::Flat`] evaluates `L` once per
 //! triangle at its centroid with the face normal, [`Shading::Gouraud`] at the vertices with the
@@ -19,7 +22,7 @@
 //! (e.g. radiosities). [`SceneShader`] implements them as a [`Shader`].
 
 use glam::Vec3;
-use strahl_scene::{Light, Material, Scene};
+use strahl_scene::{Material, PointSource, Scene};
 
 use crate::clip::ATTRS;
 use crate::front::Batch;
@@ -40,18 +43,22 @@ pub enum Shading {
     Baked(Vec<Vec<Vec3>>),
 }
 
-/// The radiance leaving `p` with unit normal `n` toward `eye`, by the local model above.
+/// The radiance leaving `p` with unit normal `n` toward `eye`, by the local model above, lit
+/// by `lights` (e.g. [`Scene::point_sources`]) and the ambient radiance `ambient`.
 #[must_use]
-pub fn local_model(scene: &Scene, material: &Material, p: Vec3, n: Vec3, eye: Vec3) -> Vec3 {
+pub fn local_model(
+    lights: &[PointSource],
+    ambient: Vec3,
+    material: &Material,
+    p: Vec3,
+    n: Vec3,
+    eye: Vec3,
+) -> Vec3 {
     let v = (eye - p).normalize_or_zero();
     let n = if n.dot(v) < 0.0 { -n } else { n };
-    let mut radiance = material.emission + scene.ambient() * material.diffuse;
-    for light in scene.lights() {
-        let Light::Point {
-            position,
-            intensity,
-        } = *light;
-        let to_light = position - p;
+    let mut radiance = material.emission + ambient * material.diffuse;
+    for light in lights {
+        let to_light = light.position() - p;
         let r2 = to_light.length_squared();
         if r2 == 0.0 {
             continue;
@@ -63,19 +70,21 @@ pub fn local_model(scene: &Scene, material: &Material, p: Vec3, n: Vec3, eye: Ve
         }
         let mirror = 2.0 * cos_theta * n - l;
         let brdf = material.diffuse_brdf() + material.phong_brdf(mirror.dot(v));
-        radiance += brdf * intensity * (cos_theta / r2);
+        radiance += brdf * light.intensity(-l) * (cos_theta / r2);
     }
     radiance
 }
 
-/// The built-in [`Shading`] modes with the scene's materials and point lights.
+/// The built-in [`Shading`] modes with the scene's materials and lights.
 ///
 /// Attributes: Gouraud and baked carry the colour in `attrs[0..3]`; Phong the world position
 /// in `attrs[0..3]` and the normal in `attrs[3..6]`; flat shading uses [`Shader::face`].
 #[derive(Clone, Copy, Debug)]
 pub struct SceneShader<'a> {
-    /// The scene whose materials, lights and ambient term are used.
+    /// The scene whose materials and ambient term are used.
     pub scene: &'a Scene,
+    /// The lights: [`Scene::point_sources`] of the scene, or others.
+    pub lights: &'a [PointSource],
     /// The mode (baked colours must match the batches: [`crate::Pipeline::render`] checks).
     pub shading: &'a Shading,
     /// The eye.
@@ -86,6 +95,11 @@ impl SceneShader<'_> {
     fn material(&self, batch: &Batch) -> &Material {
         self.scene
             .material(self.scene.objects()[batch.object].material)
+    }
+
+    fn shade(&self, batch: &Batch, p: Vec3, n: Vec3) -> Vec3 {
+        let m = self.material(batch);
+        local_model(self.lights, self.scene.ambient(), m, p, n, self.eye)
     }
 }
 
@@ -101,10 +115,7 @@ impl Shader for SceneShader<'_> {
         let (p, n) = (batch.mesh.positions[vertex], batch.mesh.normals[vertex]);
         match self.shading {
             Shading::Flat => [0.0; ATTRS],
-            Shading::Gouraud => pack(
-                local_model(self.scene, self.material(batch), p, n, self.eye),
-                Vec3::ZERO,
-            ),
+            Shading::Gouraud => pack(self.shade(batch, p, n), Vec3::ZERO),
             Shading::Phong => pack(p, n),
             Shading::Baked(colours) => pack(colours[batch.object][vertex], Vec3::ZERO),
         }
@@ -116,25 +127,17 @@ impl Shader for SceneShader<'_> {
         }
         let p = batch.mesh.indices[face].map(|i| batch.mesh.positions[i as usize]);
         let n = (p[1] - p[0]).cross(p[2] - p[0]).normalize_or_zero();
-        local_model(
-            self.scene,
-            self.material(batch),
-            (p[0] + p[1] + p[2]) / 3.0,
-            n,
-            self.eye,
-        )
+        self.shade(batch, (p[0] + p[1] + p[2]) / 3.0, n)
     }
 
     fn fragment(&self, f: &ShadeInput<'_>) -> Vec3 {
         let a = f.attrs;
         match self.shading {
             Shading::Flat => f.face_constant,
-            Shading::Phong => local_model(
-                self.scene,
-                self.material(f.batch),
+            Shading::Phong => self.shade(
+                f.batch,
                 Vec3::from_slice(&a[..3]),
                 Vec3::from_slice(&a[3..6]).normalize_or_zero(),
-                self.eye,
             ),
             Shading::Gouraud | Shading::Baked(_) => Vec3::from_slice(&a[..3]),
         }

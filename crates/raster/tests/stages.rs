@@ -55,7 +55,7 @@ fn identical_for_any_thread_count_and_tile_height() {
 
 /// A camera looking down −z at z = 0 from z = 3, `w` × `h` pixels.
 fn camera(w: u32, h: u32) -> Camera {
-    Camera::new(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO, Vec3::Y, 50.0, [w, h])
+    Camera::new(Vec3::new(0.0, 0.0, 3.0), Vec3::ZERO, Vec3::Y, 50.0, w, h)
 }
 
 /// An emitting quad x ∈ [x0, 10] (or the parallelogram with the left edge through `(x0, 0)` and
@@ -228,6 +228,7 @@ fn user_shader_and_inserted_stage() {
         &scene,
         &Exposure(SceneShader {
             scene: &scene,
+            lights: &scene.point_sources(),
             shading: &shading,
             eye: view.eye,
         }),
@@ -257,8 +258,11 @@ fn editing_batches_equals_editing_the_scene() {
     let pipeline = Pipeline::phong();
     let view = View::for_bounds(scene.camera(), scene.bounds());
     let shading = Shading::Phong;
+    // The lights stay the full scene's: the dropped object is not one of them.
+    let lights = scene.point_sources();
     let shader = |scene| SceneShader {
         scene,
+        lights: &lights,
         shading: &shading,
         eye: view.eye,
     };

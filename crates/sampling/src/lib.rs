@@ -54,6 +54,12 @@
 //!     assert_eq!(u.y, sample_1d(pixel, index as u32, 1, seed));
 //! }
 //! ```
+//!
+//! **Paths.** This crate is also `strahl::sampling` in the facade crate `strahl`, and its
+//! examples' `strahl_sampling::…`, `strahl_scene::…` and `glam::…` are `strahl::sampling::…`,
+//! `strahl::scene::…` and `strahl::glam::…` there: a crate that depends on `strahl` alone
+//! writes those (the facade's [`paths` page](https://docs.rs/strahl/latest/strahl/paths/)
+//! has an example per crate).
 
 pub mod hash;
 pub mod pattern;
@@ -62,7 +68,11 @@ pub mod rng;
 pub mod sampler;
 pub mod warp;
 
+#[doc(inline)]
 pub use pattern::{ParsePatternError, Pattern, PixelPattern, strata};
+#[doc(inline)]
 pub use poisson::PoissonDisk;
+#[doc(inline)]
 pub use rng::Pcg32;
+#[doc(inline)]
 pub use sampler::{PixelSampler, sample_1d};

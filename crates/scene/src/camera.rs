@@ -31,7 +31,7 @@ pub const MAX_RESOLUTION: u32 = 1 << 16;
 /// use strahl_scene::Camera;
 /// use glam::{Vec2, Vec3};
 ///
-/// let cam = Camera::new(Vec3::new(0.0, 0.0, -5.0), Vec3::ZERO, Vec3::Y, 40.0, [64, 64]);
+/// let cam = Camera::new(Vec3::new(0.0, 0.0, -5.0), Vec3::ZERO, Vec3::Y, 40.0, 64, 64);
 /// let centre = cam.ray(Vec2::new(32.0, 32.0), Vec2::ZERO, 0.0);
 /// assert!((centre.direction - Vec3::Z).length() < 1e-6);
 /// // Image right is world −x for a camera looking along +z with +y up.
@@ -61,21 +61,22 @@ pub struct Camera {
 }
 
 impl Camera {
-    /// A pinhole camera with the shutter at [0, 0].
+    /// A pinhole camera of `width` × `height` pixels with the shutter at [0, 0].
     #[must_use]
     pub fn new(
         position: Vec3,
         look_at: Vec3,
         up: Vec3,
         vertical_fov_degrees: f32,
-        resolution: [u32; 2],
+        width: u32,
+        height: u32,
     ) -> Self {
         Self {
             position,
             look_at,
             up,
             vertical_fov_degrees,
-            resolution,
+            resolution: [width, height],
             aperture_radius: 0.0,
             focus_distance: 0.0,
             shutter: [0.0, 0.0],
@@ -91,12 +92,12 @@ impl Camera {
     /// # Panics
     /// If `bounds` is empty.
     #[must_use]
-    pub fn framing(bounds: Aabb, resolution: [u32; 2]) -> Self {
+    pub fn framing(bounds: Aabb, width: u32, height: u32) -> Self {
         assert!(!bounds.is_empty(), "Camera::framing needs a non-empty box");
         let fov = 40.0_f32;
         let center = bounds.center();
         let radius = (0.5 * bounds.extent().length()).max(f32::MIN_POSITIVE);
-        let aspect = resolution[0] as f32 / resolution[1].max(1) as f32;
+        let aspect = width as f32 / height.max(1) as f32;
         let half = (fov.to_radians() * 0.5).tan();
         let half_min = half.min(half * aspect).atan();
         let distance = radius / half_min.sin();
@@ -105,7 +106,8 @@ impl Camera {
             center,
             Vec3::Y,
             fov,
-            resolution,
+            width,
+            height,
         )
     }
 

@@ -63,7 +63,7 @@ use glam::{DVec3, Vec3};
 
 use crate::image::{Image, SizeError, pixel_count};
 
-/// The per-pixel sums Σx, Σx² (in `f64`, see the module docs) and the sample counts n.
+/// The per-pixel sums Σx, Σx² (in `f64`, see the [module docs](self)) and the sample counts n.
 #[derive(Clone, Debug, PartialEq)]
 struct Sums {
     sum: Vec<DVec3>,
@@ -231,7 +231,7 @@ impl FilmTile {
 }
 
 /// A film of `width × height` pixels accumulating linear RGB radiance samples: per pixel and
-/// channel Σx and Σx² (in `f64`, see the module docs) and the sample count n.
+/// channel Σx and Σx² (in `f64`, see the [module docs](self)) and the sample count n.
 ///
 /// Samples are accumulated as given: a NaN or infinite sample makes its pixel's mean NaN or
 /// infinite, which the error metrics then report rather than hide.
@@ -366,7 +366,7 @@ impl Film {
 
     /// Adds a tile's accumulators to the film's pixels it covers. Merging tiles that partition
     /// the film gives, in any order, accumulators bit-identical to adding the same samples to
-    /// the film directly (see the module docs).
+    /// the film directly (see the [module docs](self)).
     ///
     /// # Panics
     ///

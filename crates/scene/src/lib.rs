@@ -13,32 +13,44 @@
 //! - [`Film`] (f64 accumulators of radiance, its square and counts per pixel, tiles that merge
 //!   exactly) and [`Image`];
 //! - error metrics against a reference ([`Comparison`]: MSE, RMSE, relative MSE, MAE, PSNR,
-//!   masks) and a per-pixel [`z_test`] against a reference mean and variance.
+//!   masks) and a per-pixel [`z_test()`] against a reference mean and variance.
 //!
 //! Radiometric units: lengths are in the scene's own unit; emission, intensities and pixel
 //! values share one linear radiance unit, so images are comparable with other renderers'.
+//!
+//! **Paths.** This crate is also `strahl::scene` in the facade crate `strahl`, and its
+//! examples' `strahl_scene::…`, `strahl_scene::…` and `glam::…` are `strahl::scene::…`,
+//! `strahl::scene::…` and `strahl::glam::…` there: a crate that depends on `strahl` alone
+//! writes those (the facade's [`paths` page](https://docs.rs/strahl/latest/strahl/paths/)
+//! has an example per crate).
 
-mod camera;
+pub mod camera;
 mod error;
-mod film;
-mod image;
+pub mod film;
+pub mod image;
 mod light;
-mod material;
-mod metrics;
+pub mod material;
+pub mod metrics;
 mod object;
 pub mod presets;
 mod scene;
-mod z_test;
+pub mod z_test;
 
+#[doc(inline)]
 pub use camera::{Camera, MAX_RESOLUTION};
 pub use error::SceneError;
+#[doc(inline)]
 pub use film::{Film, FilmTile, TileRect, Tiles};
+#[doc(inline)]
 pub use image::{Image, MAX_PIXELS, SizeError};
-pub use light::Light;
+pub use light::{Light, LightUse, PointSource, Unlit};
+#[doc(inline)]
 pub use material::Material;
+#[doc(inline)]
 pub use metrics::{
     Comparison, MetricsError, RELATIVE_MSE_EPSILON, mae, mse, psnr, relative_mse, rmse,
 };
 pub use object::{Mesh, Object, ObjectDesc, Shape};
 pub use scene::{Features, MAX_PRIMITIVES, Scene, SceneBuilder};
+#[doc(inline)]
 pub use z_test::{ZTest, inverse_normal_cdf, z_test};

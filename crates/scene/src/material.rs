@@ -33,7 +33,7 @@ use crate::error::{finite3, range};
 pub struct Material {
     /// Lambertian reflectance ρ ∈ [0, 1) per channel; the BRDF is ρ/π.
     pub diffuse: Vec3,
-    /// Phong specular coefficient kₛ ∈ [0, 1] (normalised lobe, see the module docs).
+    /// Phong specular coefficient kₛ ∈ [0, 1] (normalised lobe, see the [module docs](self)).
     pub specular: Vec3,
     /// Phong exponent n ≥ 0.
     pub shininess: f32,

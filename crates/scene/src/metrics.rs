@@ -12,8 +12,23 @@
 //! - MAE relative to the mean = MAE / mean r, the project's "mean absolute error ≤ 2 % of the
 //!   reference mean" criterion.
 //!
-//! A [`Comparison`] can exclude pixels ([`Comparison::excluding`]), say those showing a light
-//! source, whose huge values would swamp every metric.
+//! # Exclude the lights
+//!
+//! A [`Comparison`] can exclude pixels ([`Comparison::excluding`]), and a comparison of two
+//! renders should exclude those that show an area light: they are some 10³ times brighter than
+//! the rest, and their anti-aliased edges differ between any two renderers, so they swamp every
+//! metric. On the Cornell box at 256², a Whitted render (1 spp) against a distributed one
+//! (16 spp) has an RMSE of 0.142 over all pixels and 0.0062 without the light's pixels. The
+//! facade computes the mask:
+//!
+//! ```text
+//! use strahl::scene::Comparison;
+//! let c = Comparison::new(&test, &reference)?.excluding(&strahl::area_light_pixels(&scene))?;
+//! ```
+//!
+//! (`strahl::area_light_pixels`: the pixels whose square an emitter touches; the facade's docs
+//! have a runnable example). Every error figure of strahl's benchmarks, `strahl compare` and
+//! the README is measured this way.
 //!
 //! The per-pixel z-test of a render against a reference with variances is
 //! [`Comparison::z_test`], in its own module.
@@ -93,7 +108,10 @@ pub(crate) fn check_size(
 }
 
 /// A test image and a reference of the same size, and optionally the pixels to leave out; its
-/// methods are the error metrics (see the module docs for their definitions).
+/// methods are the error metrics (see the [module docs](self) for their definitions). To
+/// compare two renders, leave out the pixels of the area lights, which otherwise dominate
+/// every metric ([module docs](self#exclude-the-lights); with the facade,
+/// `.excluding(&strahl::area_light_pixels(&scene))`).
 #[derive(Clone, Copy, Debug)]
 pub struct Comparison<'a> {
     pub(crate) test: &'a Image,

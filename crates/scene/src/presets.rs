@@ -27,7 +27,8 @@ pub fn cornell_box() -> Scene {
         Vec3::new(278.0, 273.0, 0.0),
         Vec3::Y,
         39.307_648,
-        [256, 256],
+        256,
+        256,
     );
     let mut b = Scene::builder()
         .camera(camera)
@@ -103,7 +104,8 @@ pub fn glossy_floor(n: f32) -> Scene {
             Vec3::new(0.0, 0.0, 0.5),
             Vec3::Y,
             50.0,
-            [96, 64],
+            96,
+            64,
         ))
         .material(
             "floor",
@@ -156,7 +158,8 @@ pub fn many_lights(count: usize) -> Scene {
             Vec3::new(0.0, 0.0, 0.5),
             Vec3::Y,
             60.0,
-            [128, 96],
+            128,
+            96,
         ))
         .material("floor", Material::diffuse(Vec3::new(0.6, 0.5, 0.4)))
         .material("slab", Material::diffuse(Vec3::splat(0.2)))

@@ -3,10 +3,13 @@
 use std::collections::{HashMap, HashSet};
 
 use glam::{Affine3A, Vec3};
-use strahl_geometry::{Primitive, Sphere};
+use strahl_geometry::{Primitive, Sphere, SurfacePoint};
 
 use crate::error::finite3;
-use crate::{Camera, Light, Material, Mesh, Object, ObjectDesc, SceneError, Shape};
+use crate::{
+    Camera, Light, LightUse, Material, Mesh, Object, ObjectDesc, PointSource, SceneError, Shape,
+    Unlit,
+};
 
 /// The largest number of primitives a scene may hold (2²⁸).
 pub const MAX_PRIMITIVES: usize = 1 << 28;
@@ -41,7 +44,7 @@ pub struct Features {
 ///     vec![[0, 2, 1], [0, 3, 2]],
 /// );
 /// let scene = Scene::builder()
-///     .camera(Camera::new(Vec3::new(0.0, 1.0, -3.0), Vec3::ZERO, Vec3::Y, 45.0, [64, 48]))
+///     .camera(Camera::new(Vec3::new(0.0, 1.0, -3.0), Vec3::ZERO, Vec3::Y, 45.0, 64, 48))
 ///     .material("grey", Material::diffuse(Vec3::splat(0.5)))
 ///     .object(ObjectDesc::mesh("floor", floor, "grey"))
 ///     .object(ObjectDesc::sphere("ball", Vec3::new(0.0, 0.5, 0.0), 0.5, "grey"))
@@ -124,6 +127,22 @@ impl Scene {
         Ok(self)
     }
 
+    /// The same scene rendered at `width` × `height` pixels (the camera's
+    /// [`Camera::with_resolution`]).
+    ///
+    /// ```
+    /// let scene = strahl_scene::presets::cornell_box().with_resolution(64, 48)?;
+    /// assert_eq!((scene.camera().width(), scene.camera().height()), (64, 48));
+    /// # Ok::<(), strahl_scene::SceneError>(())
+    /// ```
+    ///
+    /// # Errors
+    /// [`SceneError`] if the size is 0 or above [`crate::MAX_RESOLUTION`].
+    pub fn with_resolution(self, width: u32, height: u32) -> Result<Self, SceneError> {
+        let camera = self.camera.with_resolution(width, height);
+        self.with_camera(camera)
+    }
+
     /// The named materials, in definition order; objects refer to them by index.
     #[must_use]
     pub fn materials(&self) -> &[(String, Material)] {
@@ -163,6 +182,112 @@ impl Scene {
         (0..self.objects.len())
             .filter(|&i| self.material(self.objects[i].material).is_emissive())
             .collect()
+    }
+
+    /// Every light as a point ([`PointSource`]): the point lights, then the emitting objects
+    /// ([`Scene::area_lights`]) in the lecture's approximation, a point at the centroid with
+    /// the emitter's radiant intensity. The Whitted tracer and the rasterizer light with these.
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// use strahl_scene::{PointSource, presets};
+    ///
+    /// let scene = presets::cornell_box();
+    /// let sources = scene.point_sources();
+    /// assert_eq!(sources.len(), 1); // the ceiling light
+    /// // It shines down (L_e · A toward −y), not up.
+    /// assert!(sources[0].intensity(-Vec3::Y).x > 0.0);
+    /// assert_eq!(sources[0].intensity(Vec3::Y), Vec3::ZERO);
+    /// assert!(matches!(sources[0], PointSource::Emitter { .. }));
+    /// ```
+    #[must_use]
+    pub fn point_sources(&self) -> Vec<PointSource> {
+        let mut sources: Vec<PointSource> = self
+            .lights
+            .iter()
+            .map(|l| match *l {
+                Light::Point {
+                    position,
+                    intensity,
+                } => PointSource::Point {
+                    position,
+                    intensity,
+                },
+            })
+            .collect();
+        for object in self.area_lights() {
+            let radiance = self.material(self.objects[object].material).emission;
+            sources.push(match &self.objects[object].shape {
+                Shape::Sphere(s) => PointSource::Emitter {
+                    object,
+                    at: SurfacePoint {
+                        point: s.center,
+                        normal: Vec3::ZERO,
+                        magnitude: s.center.abs().max_element() + s.radius,
+                    },
+                    radiance,
+                    facets: Vec::new(),
+                    sphere_area: std::f32::consts::PI * s.radius * s.radius,
+                },
+                Shape::Mesh(m) => {
+                    let (mut centroid, mut normal, mut area) = (Vec3::ZERO, Vec3::ZERO, 0.0f32);
+                    let mut facets = Vec::with_capacity(m.len());
+                    let mut magnitude = 0.0f32;
+                    for f in 0..m.len() {
+                        let t = m.triangle(f);
+                        let a = t.area();
+                        centroid += a * t.centroid();
+                        normal += t.cross() * 0.5;
+                        area += a;
+                        facets.push((t.normal().unwrap_or(Vec3::ZERO), a));
+                        let b = t.aabb();
+                        magnitude = magnitude.max(b.min.abs().max(b.max.abs()).max_element());
+                    }
+                    PointSource::Emitter {
+                        object,
+                        at: SurfacePoint {
+                            point: centroid / area.max(f32::MIN_POSITIVE),
+                            normal: normal.normalize_or_zero(),
+                            magnitude,
+                        },
+                        radiance,
+                        facets,
+                        sphere_area: 0.0,
+                    }
+                }
+            });
+        }
+        sources
+    }
+
+    /// Whether a renderer that uses the lights `uses` renders this scene without light
+    /// ([`Unlit`]), and why; `None` if it has light to render with.
+    ///
+    /// ```
+    /// use glam::Vec3;
+    /// use strahl_scene::{LightUse, Light, Unlit, presets};
+    ///
+    /// let lit = presets::cornell_box();
+    /// assert_eq!(lit.unlit(LightUse::All), None);
+    /// let dark = lit.to_builder().retain_objects(|o| o.name != "light").build()?;
+    /// assert_eq!(dark.unlit(LightUse::All), Some(Unlit::NoLight));
+    /// let points = dark.to_builder().light(Light::point(Vec3::splat(270.0), Vec3::ONE)).build()?;
+    /// assert_eq!(points.unlit(LightUse::All), None);
+    /// assert_eq!(points.unlit(LightUse::Emitters), Some(Unlit::PointLightsOnly { count: 1 }));
+    /// # Ok::<(), strahl_scene::SceneError>(())
+    /// ```
+    #[must_use]
+    pub fn unlit(&self, uses: LightUse) -> Option<Unlit> {
+        if self.features().area_lights {
+            return None;
+        }
+        match uses {
+            LightUse::All if !self.lights.is_empty() || self.ambient.max_element() > 0.0 => None,
+            LightUse::Emitters if !self.lights.is_empty() => Some(Unlit::PointLightsOnly {
+                count: self.lights.len(),
+            }),
+            LightUse::All | LightUse::Emitters => Some(Unlit::NoLight),
+        }
     }
 
     /// Radiance of rays that hit nothing.

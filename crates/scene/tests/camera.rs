@@ -10,7 +10,8 @@ fn cornell() -> Camera {
         Vec3::new(278.0, 273.0, 0.0),
         Vec3::Y,
         39.307_648,
-        [256, 256],
+        256,
+        256,
     )
 }
 
@@ -90,7 +91,7 @@ fn framing_camera_sees_the_whole_box() {
         ),
         (Aabb::new(Vec3::ZERO, Vec3::new(10.0, 0.0, 0.0)), [300, 600]),
     ] {
-        let cam = Camera::framing(b, res);
+        let cam = Camera::framing(b, res[0], res[1]);
         assert!(cam.validate().is_ok());
         let (r, u, w) = cam.frame();
         let tan_v = (cam.vertical_fov_degrees.to_radians() / 2.0).tan();

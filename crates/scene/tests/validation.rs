@@ -13,7 +13,8 @@ fn base() -> SceneBuilder {
             Vec3::ZERO,
             Vec3::Y,
             40.0,
-            [32, 32],
+            32,
+            32,
         ))
         .material("grey", Material::diffuse(Vec3::splat(0.5)))
 }
@@ -265,14 +266,8 @@ fn features_report_what_the_scene_needs() {
     assert_eq!(plain, Default::default());
     let all = base()
         .camera(
-            Camera::new(
-                Vec3::new(0.0, 0.0, -5.0),
-                Vec3::ZERO,
-                Vec3::Y,
-                40.0,
-                [32, 32],
-            )
-            .with_thin_lens(0.1, 5.0),
+            Camera::new(Vec3::new(0.0, 0.0, -5.0), Vec3::ZERO, Vec3::Y, 40.0, 32, 32)
+                .with_thin_lens(0.1, 5.0),
         )
         .material("glass", glass)
         .material("glossy", glossy)

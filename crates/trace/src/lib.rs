@@ -21,9 +21,15 @@
 //! pixel alone. Geometry comes through [`strahl_geometry::Intersect`], built over
 //! [`strahl_scene::Scene::primitives`] in order (the facade and the CLI use
 //! `strahl_bvh::Accelerator`).
+//!
+//! **Paths.** This crate is also `strahl::trace` in the facade crate `strahl`, and its
+//! examples' `strahl_trace::…`, `strahl_scene::…` and `glam::…` are `strahl::trace::…`,
+//! `strahl::scene::…` and `strahl::glam::…` there: a crate that depends on `strahl` alone
+//! writes those (the facade's [`paths` page](https://docs.rs/strahl/latest/strahl/paths/)
+//! has an example per crate).
 
-mod ambient;
-mod distributed;
+pub mod ambient;
+pub mod distributed;
 mod light;
 pub mod optics;
 mod recursion;
@@ -32,12 +38,15 @@ mod sampler;
 mod stats;
 mod tree;
 mod view;
-mod whitted;
+pub mod whitted;
 
+#[doc(inline)]
 pub use ambient::Ambient;
+#[doc(inline)]
 pub use distributed::Distributed;
 pub use light::{DirectLight, EmitterSampling, LightSelection, Strategy};
 pub use render::{Cancelled, Control, Progress, Render};
 pub use stats::{LightMethods, RayCounts, RenderStats, SampleCounts, StopCounts};
 pub use tree::{RayKind, RayNode, RayTree, Stop};
+#[doc(inline)]
 pub use whitted::{Adaptive, Whitted};

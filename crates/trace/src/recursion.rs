@@ -1,21 +1,17 @@
-//! The recursion both tracers share (Whitted 1980; Cook, Porter and Carpenter 1984): at the
-//! nearest hit of a ray, emission, the ambient term, the local model at every light, and the
-//! reflected and refracted rays, traced to `max_depth` or until their weight falls below
-//! `min_weight` (see [`Whitted`] for the formula). [`Whitted`]'s settings configure it; the
-//! distributed tracer adds a sampler ([`Dist`]), with which area lights are sampled by the
-//! direct-light estimator of [`crate::light`] instead of being points, and glossy materials
-//! spread their reflected and refracted rays over a cosⁿ lobe.
+//! The recursion both tracers share (Whitted 1980; Cook, Porter and Carpenter 1984), configured
+//! by [`Whitted`] (whose docs give the formula) and, for the distributed tracer, a sampler.
 
 use glam::Vec3;
 use strahl_geometry::{Frame, Ray};
 use strahl_sampling::warp::square_to_phong_lobe;
+use strahl_scene::PointSource;
 
 use crate::light::{self, Shading};
 use crate::optics::{fresnel_dielectric, reflect, refract};
 use crate::sampler::Dist;
 use crate::stats::RenderStats;
 use crate::tree::{RayKind, RayNode, RayTree, Stop};
-use crate::view::{PointLight, View};
+use crate::view::View;
 use crate::whitted::Whitted;
 
 /// The recursion's per-ray context.
@@ -92,7 +88,7 @@ impl Whitted {
         if material.diffuse != Vec3::ZERO || material.specular != Vec3::ZERO {
             let sampled = cx.dist.is_some();
             for light in &view.lights {
-                if sampled && matches!(light, PointLight::Area { .. }) {
+                if sampled && matches!(light, PointSource::Emitter { .. }) {
                     continue;
                 }
                 let to = light.position() - at.point;
@@ -103,8 +99,8 @@ impl Whitted {
                     continue;
                 }
                 let shadow = match light {
-                    PointLight::Area { at: lat, .. } => at.spawn_between(lat),
-                    PointLight::Point { position, .. } => at.spawn_to(*position),
+                    PointSource::Emitter { at: lat, .. } => at.spawn_between(lat),
+                    PointSource::Point { position, .. } => at.spawn_to(*position),
                 }
                 .with_time(ray.time);
                 cx.stats.rays.shadow += 1;

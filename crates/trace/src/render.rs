@@ -8,7 +8,7 @@ use std::time::Instant;
 use glam::{UVec2, Vec2, Vec3};
 use strahl_geometry::{Intersect, Ray};
 use strahl_sampling::PixelPattern;
-use strahl_scene::{Film, FilmTile, Scene, TileRect};
+use strahl_scene::{Film, FilmTile, Image, LightUse, Scene, TileRect};
 
 use crate::recursion::Trace;
 use crate::sampler::Dist;
@@ -58,6 +58,16 @@ pub struct Render {
     pub film: Film,
     /// What it took.
     pub stats: RenderStats,
+}
+
+impl Render {
+    /// The image: each pixel's mean radiance ([`Film::to_image`]). The rasterizer's render
+    /// holds its image as a field, `strahl_raster::Render::image`; here the film keeps the
+    /// sums (radiance, its square, the count) and the image is made from them.
+    #[must_use]
+    pub fn image(&self) -> Image {
+        self.film.to_image()
+    }
 }
 
 impl Whitted {
@@ -186,6 +196,7 @@ impl Whitted {
             }
         }
         stats.wall_seconds = start.elapsed().as_secs_f64();
+        stats.unlit = scene.unlit(LightUse::All);
         let render = Render { film, stats };
         if complete {
             Ok(render)

@@ -1,16 +1,6 @@
-//! The distributed tracer's random numbers for one pixel sample, drawn only when a dimension
-//! is needed, and stratified across the pixel's samples where that pays.
-//!
-//! Each pixel sample draws from its own [`PixelSampler`] (pixel, sample index, seed):
-//! dimensions 0–1 the lens, 2 the time, then the recursion's numbers in the order it needs
-//! them. The numbers of a K-sample estimator at the eye ray's hit (light samples, BRDF
-//! samples) are stratified across the pixel's spp samples: the spp · K 2-D points of a pixel
-//! go one to each cell of a `strata(spp · K)` grid, pixel sample i taking the cells of a
-//! per-pixel random permutation π(i) (Kensler 2013, "Correlated Multi-Jittered Sampling"), and
-//! the 1-D numbers (which emitter, which lobe) likewise to the spp · K intervals of [0, 1)
-//! under an independent permutation, so that film position, choice and point stay independent
-//! and the estimate unbiased. Deeper bounces and adaptive supersampling jitter within the
-//! shading point's own K strata.
+//! The distributed tracer's random numbers for one pixel sample, stratified across the pixel's
+//! samples where that pays; documented on the public
+//! [`Distributed::stratified`](crate::Distributed::stratified).
 
 use glam::{UVec2, Vec2};
 use strahl_sampling::hash::hash4;
@@ -87,7 +77,7 @@ impl Dist {
     }
 
     /// The 1-D and 2-D numbers of sample `k` of a `light_samples`-sample estimator at a hit
-    /// of depth `depth` (see the module docs); `tag` tells estimators apart. Without `choice`,
+    /// of depth `depth` (see [`Distributed::stratified`](crate::Distributed::stratified)); `tag` tells estimators apart. Without `choice`,
     /// no 1-D number is drawn (0 is returned).
     fn stratified(&mut self, k: u32, depth: u32, tag: u64, choice: bool) -> (f32, Vec2) {
         let big_k = self.light_samples;

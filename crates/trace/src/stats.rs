@@ -2,6 +2,8 @@
 
 use std::ops::AddAssign;
 
+use strahl_scene::Unlit;
+
 /// Rays traced, by kind.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct RayCounts {
@@ -106,6 +108,11 @@ pub struct RenderStats {
     pub drawn: SampleCounts,
     /// Wall-clock seconds of the render.
     pub wall_seconds: f64,
+    /// Set when the scene has no light the tracer can use ([`Scene::unlit`]): the image is
+    /// black but for emitters and the background.
+    ///
+    /// [`Scene::unlit`]: strahl_scene::Scene::unlit
+    pub unlit: Option<Unlit>,
 }
 
 impl AddAssign for RenderStats {
@@ -120,6 +127,7 @@ impl AddAssign for RenderStats {
         self.samples += o.samples;
         self.drawn += o.drawn;
         self.wall_seconds += o.wall_seconds;
+        self.unlit = self.unlit.or(o.unlit);
     }
 }
 
@@ -134,13 +142,14 @@ impl RenderStats {
     /// `shadow`, `reflection`, `refraction`, `total`}, `stops` {`no_hit`, `max_depth`,
     /// `min_weight`} and `samples` {`lens`, `time`, `light`, `no_light`, `light_methods`
     /// {`spherical_triangle`, `spherical_rectangle`, `sphere_cone`, `area`, `cosine`},
-    /// `brdf`, `mis_weighted`, `dropped`, `gloss`}.
+    /// `brdf`, `mis_weighted`, `dropped`, `gloss`}, and `unlit` (`null`, `"no_light"` or
+    /// `"point_lights_only"`).
     #[must_use]
     pub fn to_json(&self) -> String {
         let d = &self.drawn;
         let m = &d.light_methods;
         format!(
-            "{{\"wall_seconds\": {}, \"pixel_samples\": {}, \"rays\": {{\"primary\": {}, \"shadow\": {}, \"reflection\": {}, \"refraction\": {}, \"total\": {}}}, \"stops\": {{\"no_hit\": {}, \"max_depth\": {}, \"min_weight\": {}}}, \"samples\": {{\"lens\": {}, \"time\": {}, \"light\": {}, \"no_light\": {}, \"light_methods\": {{\"spherical_triangle\": {}, \"spherical_rectangle\": {}, \"sphere_cone\": {}, \"area\": {}, \"cosine\": {}}}, \"brdf\": {}, \"mis_weighted\": {}, \"dropped\": {}, \"gloss\": {}}}}}",
+            "{{\"wall_seconds\": {}, \"pixel_samples\": {}, \"rays\": {{\"primary\": {}, \"shadow\": {}, \"reflection\": {}, \"refraction\": {}, \"total\": {}}}, \"stops\": {{\"no_hit\": {}, \"max_depth\": {}, \"min_weight\": {}}}, \"samples\": {{\"lens\": {}, \"time\": {}, \"light\": {}, \"no_light\": {}, \"light_methods\": {{\"spherical_triangle\": {}, \"spherical_rectangle\": {}, \"sphere_cone\": {}, \"area\": {}, \"cosine\": {}}}, \"brdf\": {}, \"mis_weighted\": {}, \"dropped\": {}, \"gloss\": {}}}, \"unlit\": {}}}",
             self.wall_seconds,
             self.samples,
             self.rays.primary,
@@ -163,7 +172,12 @@ impl RenderStats {
             d.brdf,
             d.mis_weighted,
             d.dropped,
-            d.gloss
+            d.gloss,
+            match self.unlit {
+                None => "null",
+                Some(Unlit::NoLight) => "\"no_light\"",
+                Some(Unlit::PointLightsOnly { .. }) => "\"point_lights_only\"",
+            }
         )
     }
 }

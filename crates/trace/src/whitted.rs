@@ -81,6 +81,10 @@ pub struct Whitted {
 }
 
 impl Default for Whitted {
+    /// Rays to depth 5 with adaptive depth control at weight 1/255, one sample per pixel at its
+    /// centre ([`Pattern::Grid`]), no adaptive supersampling, no Fresnel weighting, seed 0,
+    /// tiles of 16 × 16 pixels. The command-line tool's `--pipeline whitted` has the same
+    /// defaults.
     fn default() -> Self {
         Self {
             max_depth: 5,

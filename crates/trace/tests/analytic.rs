@@ -21,7 +21,8 @@ fn floor_scene(light: Vec3, intensity: Vec3, rho: Vec3) -> Scene {
             Vec3::new(0.0, 0.0, 1.0),
             Vec3::Y,
             40.0,
-            [64, 48],
+            64,
+            48,
         ))
         .material("floor", Material::diffuse(rho))
         .object(ObjectDesc::mesh(
@@ -91,7 +92,8 @@ fn mirror_facing_an_emitter_shows_kr_times_its_radiance() {
             Vec3::ZERO,
             Vec3::Y,
             40.0,
-            [16, 16],
+            16,
+            16,
         ))
         .material("mirror", Material::default().with_mirror(kr))
         .material("lamp", Material::emissive(le))
@@ -143,7 +145,8 @@ fn mirror_shows_kr_times_the_lit_plane_it_reflects() {
             Vec3::new(2.0, 0.5, 0.0),
             Vec3::Y,
             50.0,
-            [48, 48],
+            48,
+            48,
         ))
         .material("floor", Material::diffuse(rho))
         .material("mirror", Material::default().with_mirror(kr))
@@ -247,7 +250,8 @@ fn slab_scene(le: Vec3, ior: f32) -> Scene {
             Vec3::ZERO,
             Vec3::Y,
             30.0,
-            [1, 1],
+            1,
+            1,
         ))
         .material("glass", glass)
         .material("lamp", Material::emissive(le))

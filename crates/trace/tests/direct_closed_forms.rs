@@ -60,7 +60,8 @@ fn scene(perpendicular: bool, size: u32) -> Scene {
             Vec3::new(0.5, 0.5, 0.0),
             Vec3::Y,
             90.0,
-            [size, size],
+            size,
+            size,
         ))
         .material("receiver", Material::diffuse(Vec3::splat(RHO)))
         .material("lamp", Material::emissive(Vec3::splat(LE)))

@@ -39,7 +39,8 @@ fn glossy_box(n: f32) -> Scene {
             Vec3::new(0.5, 0.0, 0.5),
             Vec3::Z,
             2.0,
-            [8, 8],
+            8,
+            8,
         ))
         .material(
             "floor",

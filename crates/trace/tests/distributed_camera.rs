@@ -63,7 +63,7 @@ fn square_scene(camera: Camera, z: f32, half: f32) -> Scene {
 }
 
 fn pinhole() -> Camera {
-    Camera::new(Vec3::ZERO, Vec3::Z, Vec3::Y, FOV, [SIZE, SIZE])
+    Camera::new(Vec3::ZERO, Vec3::Z, Vec3::Y, FOV, SIZE, SIZE)
 }
 
 /// (1/2s) ∫_{c−s}^{c+s} h(x) dx for the staircase h(x) = (⌊x⌋ + ½ − centre)²: the mean squared
@@ -251,7 +251,7 @@ fn blur_scene(motion: f32) -> Scene {
     let z = DEPTH as f32;
     Scene::builder()
         .camera(
-            Camera::new(Vec3::ZERO, Vec3::Z, Vec3::Y, BLUR_FOV, [BLUR_W, BLUR_H])
+            Camera::new(Vec3::ZERO, Vec3::Z, Vec3::Y, BLUR_FOV, BLUR_W, BLUR_H)
                 .with_shutter(0.0, 1.0),
         )
         .material("lamp", Material::emissive(Vec3::ONE))

@@ -35,7 +35,8 @@ fn scene(gloss: f32, theta0: f64) -> Scene {
             Vec3::ZERO,
             Vec3::Y,
             0.05,
-            [4, 4],
+            4,
+            4,
         ))
         .material(
             "mirror",

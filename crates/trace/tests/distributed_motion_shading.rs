@@ -42,14 +42,7 @@ fn moving_geometry(scene: &Scene) -> Accelerator {
 
 fn camera() -> Camera {
     // Looking straight down from (0, 0.5, 0): image right is world −x.
-    Camera::new(
-        Vec3::new(0.0, 0.5, 0.0),
-        Vec3::ZERO,
-        Vec3::Z,
-        90.0,
-        [48, 16],
-    )
-    .with_shutter(0.0, 1.0)
+    Camera::new(Vec3::new(0.0, 0.5, 0.0), Vec3::ZERO, Vec3::Z, 90.0, 48, 16).with_shutter(0.0, 1.0)
 }
 
 fn floor(motion: Vec3) -> ObjectDesc {

@@ -37,7 +37,8 @@ fn scene(occluder: bool) -> Scene {
             Vec3::ZERO,
             Vec3::Z,
             100.0,
-            [64, 32],
+            64,
+            32,
         ))
         .material("floor", Material::diffuse(Vec3::from(RHO)))
         .material("lamp", Material::emissive(Vec3::from(LE)))

@@ -79,7 +79,8 @@ fn inside_glass(theta: f32) -> Scene {
             Vec3::new(t.sin(), 0.0, t.cos()),
             Vec3::Y,
             30.0,
-            [1, 1],
+            1,
+            1,
         ))
         .material(
             "glass",
@@ -210,7 +211,8 @@ fn eye() -> Camera {
         Vec3::new(-1.0, 1.0, 0.0),
         Vec3::Y,
         30.0,
-        [1, 1],
+        1,
+        1,
     )
 }
 
@@ -315,7 +317,8 @@ fn ray_into_the_void_is_one_no_hit_node() {
         Vec3::new(0.0, 10.0, -4.0),
         Vec3::Z,
         30.0,
-        [1, 1],
+        1,
+        1,
     );
     let scene = mirror_wall(false, up);
     let geo = geometry(&scene);
@@ -342,7 +345,8 @@ fn hall(size: u32) -> Scene {
             Vec3::new(0.0, 0.8, 2.0),
             Vec3::Y,
             60.0,
-            [size, size],
+            size,
+            size,
         ))
         .material(
             "mirror",

@@ -69,7 +69,8 @@ fn scene_of(polygons: &[[Vec3; 4]]) -> Scene {
             Vec3::ZERO,
             Vec3::Y,
             30.0,
-            [SIZE, SIZE],
+            SIZE,
+            SIZE,
         ))
         .material("lamp", Material::emissive(Vec3::ONE));
     for (i, c) in polygons.iter().enumerate() {

@@ -1,10 +1,10 @@
 //! The container: a `.gltf` JSON file or a `.glb` binary, parsed and validated into a
 //! [`gltf::Document`], and its buffers, read with the same size limit as every other file.
-//!
-//! The GLB container and the buffer URIs are read here rather than by `gltf::Gltf::from_slice`
-//! and `gltf::import_buffers`, because those panic on some malformed inputs (a GLB header
-//! length below 12, a buffer URI whose percent-encoding is not UTF-8) and read external files
-//! without a size limit.
+//
+// The GLB container and the buffer URIs are read here rather than by `gltf::Gltf::from_slice`
+// and `gltf::import_buffers`, because those panic on some malformed inputs (a GLB header
+// length below 12, a buffer URI whose percent-encoding is not UTF-8) and read external files
+// without a size limit.
 
 use std::path::{Path, PathBuf};
 

@@ -117,7 +117,8 @@ pub struct GltfReport {
 ///
 /// # Errors
 /// See the [module docs](self#errors).
-pub fn load_gltf(path: &Path) -> Result<Scene, LoadError> {
+pub fn load_gltf(path: impl AsRef<Path>) -> Result<Scene, LoadError> {
+    let path = path.as_ref();
     load_gltf_with_report(path).map(|(scene, _)| scene)
 }
 
@@ -125,7 +126,8 @@ pub fn load_gltf(path: &Path) -> Result<Scene, LoadError> {
 ///
 /// # Errors
 /// See the [module docs](self#errors).
-pub fn load_gltf_with_report(path: &Path) -> Result<(Scene, GltfReport), LoadError> {
+pub fn load_gltf_with_report(path: impl AsRef<Path>) -> Result<(Scene, GltfReport), LoadError> {
+    let path = path.as_ref();
     let loaded = file::load(path)?;
     let doc = &loaded.document;
     let mut report = GltfReport::default();
@@ -196,9 +198,10 @@ pub fn load_gltf_with_report(path: &Path) -> Result<(Scene, GltfReport), LoadErr
         None => {
             // A placeholder to build with; the framing camera needs the built scene's bounds
             // (transforms applied, degenerate faces dropped), which are never empty.
-            let placeholder = Camera::new(Vec3::Z, Vec3::ZERO, Vec3::Y, 40.0, [RESOLUTION; 2]);
+            let placeholder =
+                Camera::new(Vec3::Z, Vec3::ZERO, Vec3::Y, 40.0, RESOLUTION, RESOLUTION);
             let scene = builder.camera(placeholder).build().map_err(scene_error)?;
-            let framing = Camera::framing(scene.bounds(), [RESOLUTION; 2]);
+            let framing = Camera::framing(scene.bounds(), RESOLUTION, RESOLUTION);
             scene.with_camera(framing).map_err(scene_error)?
         }
     };
@@ -240,7 +243,7 @@ fn check_forest(path: &Path, doc: &gltf::Document, names: &[String]) -> Result<(
     }
 }
 
-/// Unique labels for the objects of one kind (see the module docs).
+/// Unique labels for the objects of one kind (see the [module docs](self)).
 fn labels(names: &[Option<&str>]) -> Vec<String> {
     let mut count = std::collections::HashMap::new();
     for name in names.iter().flatten() {

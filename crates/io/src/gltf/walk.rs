@@ -318,7 +318,8 @@ impl Walk<'_> {
             position + view,
             up,
             yfov.to_degrees(),
-            resolution,
+            resolution[0],
+            resolution[1],
         ));
         Ok(())
     }

@@ -9,7 +9,7 @@ use strahl_scene::Material;
 use super::{invalid, syntax};
 use crate::LoadError;
 
-/// The material of an MTL entry (see the module docs for the mapping).
+/// The material of an MTL entry (see the [`obj` module docs](crate::obj) for the mapping).
 pub(super) fn material(file: &Path, m: &tobj::Material) -> Result<Material, LoadError> {
     let table = format!("newmtl {}", m.name);
     let err = |key: &str, msg: String| invalid(file, &table, key, msg);

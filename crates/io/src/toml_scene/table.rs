@@ -1,9 +1,9 @@
 //! Typed access to one TOML table, with every failure an [`LoadError::Invalid`] that names the
 //! file, the table and the key.
-//!
-//! Numbers: an integer is accepted where a float is expected (it is converted to `f32`); a
-//! float is never accepted where an integer is expected. NaN and infinities (TOML's `nan` and
-//! `inf` literals) are rejected, and so is a finite value beyond the range of `f32`.
+//
+// Numbers: an integer is accepted where a float is expected (it is converted to `f32`); a
+// float is never accepted where an integer is expected. NaN and infinities (TOML's `nan` and
+// `inf` literals) are rejected, and so is a finite value beyond the range of `f32`.
 
 use std::path::Path;
 

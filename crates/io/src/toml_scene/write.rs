@@ -1,9 +1,5 @@
-//! The TOML writer: a [`Scene`] as `NAME.toml` plus one OBJ file per mesh object.
-//!
-//! The scene holds world-space geometry (transforms were applied when it was built), so the
-//! writer writes no `translate` or `scale`: meshes go to their OBJ files as they are, spheres
-//! inline. Numbers are written in Rust's shortest round-trip form of `f32` (`{:?}`), so every
-//! value reads back bit for bit.
+//! The TOML writer: a [`Scene`] as `NAME.toml` plus one OBJ file per mesh object
+//! ([`write_toml`]).
 
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -17,6 +13,11 @@ use crate::LoadError;
 /// object in `dir/NAME_INDEX_OBJECT.obj` (`INDEX` the object's 0-based index, `OBJECT` its
 /// name reduced to `[A-Za-z0-9_-]`), and returns the path of the TOML file. `dir` is created
 /// if needed; existing files of those names are replaced.
+///
+/// The scene holds world-space geometry (transforms were applied when it was built), so no
+/// `translate` or `scale` is written: meshes go to their OBJ files as they are, spheres
+/// inline. Numbers are written in Rust's shortest round-trip form of `f32` (`{:?}`), so every
+/// value reads back bit for bit.
 ///
 /// Materials are written with their non-default keys, the camera with its lens and shutter
 /// when set, the point lights, and `[render]` when the background or ambient term is not
@@ -35,7 +36,8 @@ use crate::LoadError;
 /// # Errors
 /// [`LoadError::Io`] if `name` is not a plain file name (empty, or with a path separator or
 /// `..`), or if a file cannot be written.
-pub fn write_toml(scene: &Scene, dir: &Path, name: &str) -> Result<PathBuf, LoadError> {
+pub fn write_toml(scene: &Scene, dir: impl AsRef<Path>, name: &str) -> Result<PathBuf, LoadError> {
+    let dir = dir.as_ref();
     let toml_path = dir.join(format!("{name}.toml"));
     if name.is_empty() || name.contains(['/', '\\']) || name.contains("..") {
         return Err(LoadError::Io {

@@ -37,7 +37,8 @@ pub(crate) fn builder() -> SceneBuilder {
             Vec3::new(0.5, 0.5, 0.0),
             Vec3::Y,
             40.0,
-            [16, 16],
+            16,
+            16,
         ))
         .material("grey", Material::diffuse(Vec3::splat(0.5)))
 }

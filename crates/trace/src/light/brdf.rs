@@ -1,15 +1,5 @@
-//! Sampling the local model's BRDF times the cosine, for direct light by BRDF samples.
-//!
-//! f cos θ = (ρ/π + kₛ (n + 2)/(2π) cosⁿ α) cos θ is the sum of two lobes: the diffuse one,
-//! sampled exactly by the cosine-weighted hemisphere (p = cos θ/π), and the Phong one, sampled
-//! by the normalised cosⁿ lobe around the mirror direction r of the view direction,
-//! p = (n + 1)/(2π) cosⁿ α (the estimate kₛ (n + 2)/(n + 1) cos θ stays bounded). One lobe is
-//! chosen per sample with probability proportional to its albedo (the mean channel of ρ and
-//! of kₛ), and the density of the mixture is
-//!
-//! ```text
-//! p_B(ω) = P_d cos θ/π + (1 − P_d) (n + 1)/(2π) cosⁿ α   (θ < π/2, else 0).
-//! ```
+//! Sampling the local model's BRDF times the cosine; documented on the public
+//! [`Strategy::Brdf`](crate::Strategy::Brdf).
 
 use std::f32::consts::FRAC_1_PI;
 

@@ -1,5 +1,5 @@
 //! The direct-light estimator at one shading point: light samples and BRDF samples, weighted
-//! by the power heuristic (see the module docs of `light`).
+//! by the power heuristic (see [`DirectLight`](crate::DirectLight)).
 
 use glam::Vec3;
 use strahl_geometry::{Intersect, Ray, SurfacePoint};

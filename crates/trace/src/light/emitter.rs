@@ -1,23 +1,5 @@
-//! One emitter: a triangle, a rectangle (two triangles of a mesh that form one) or a sphere,
-//! with its radiance, and how points on it are sampled from a receiver.
-//!
-//! A sample is a direction ω from the receiver x with its solid-angle density p(ω):
-//!
-//! - **spherical** (triangle: Arvo 1995; rectangle: Ureña et al. 2013): p = 1/Ω, and with
-//!   [`EmitterSampling::Projected`] u is first warped by the bilinear interpolation of the
-//!   receiver's cosines toward the square's corners' images, p = bilinear(u)/Ω, so that a
-//!   diffuse receiver's estimate f L_e cos θ/p is nearly constant;
-//! - **area** (where the spherical map's f32 error is too large, Ω below the map's
-//!   `MIN_SOLID_ANGLE`, or with [`EmitterSampling::Area`]): y uniform on the surface,
-//!   p = r²/(A |cos θ_y|);
-//! - **cosine** (Ω above the map's `MAX_SOLID_ANGLE`: the light fills nearly the whole
-//!   hemisphere): ω from the receiver's cosine lobe, kept if it hits the emitter,
-//!   p = cos θ_x/π;
-//! - **cone** (spheres, from outside): uniform in the cone of directions that hit it.
-//!
-//! Which one applies is a function of (x, n) alone ([`Emitter::prepare`] decides it once per
-//! receiver), so [`Emitter::pdf_prepared`] evaluates the density of any direction (a BRDF
-//! sample that found the light) for multiple importance sampling.
+//! One emitter and how points on it are sampled from a receiver; documented on the public
+//! [`EmitterSampling`](crate::EmitterSampling).
 
 use std::f32::consts::{FRAC_1_PI, PI};
 

@@ -1,8 +1,6 @@
-//! Direct light from area lights for the distributed tracer: the emitter table (`Lights`),
-//! how a light sample chooses an emitter (`Selector`, the light tree) and a point on it
-//! (`Emitter`), BRDF samples that find emitters, and their combination by multiple importance
-//! sampling (`direct`). The estimator, its settings and its sources are documented on the
-//! public [`DirectLight`].
+//! Direct light from area lights for the distributed tracer: the emitter table, the choice of
+//! an emitter and of a point on it, BRDF samples, and their combination. Documented on the
+//! public [`DirectLight`] and its settings.
 
 mod brdf;
 mod direct;

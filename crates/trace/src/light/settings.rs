@@ -7,6 +7,17 @@ pub enum Strategy {
     Light,
     /// Directions sampled from the BRDF alone (cosine lobe for ρ, Phong lobe for kₛ), which
     /// find the lights they hit.
+    ///
+    /// f cos θ = (ρ/π + kₛ (n + 2)/(2π) cosⁿ α) cos θ is the sum of two lobes: the diffuse one,
+    /// sampled exactly by the cosine-weighted hemisphere (p = cos θ/π), and the Phong one, sampled
+    /// by the normalised cosⁿ lobe around the mirror direction r of the view direction,
+    /// p = (n + 1)/(2π) cosⁿ α (the estimate kₛ (n + 2)/(n + 1) cos θ stays bounded). One lobe is
+    /// chosen per sample with probability proportional to its albedo (the mean channel of ρ and
+    /// of kₛ), and the density of the mixture is
+    ///
+    /// ```text
+    /// p_B(ω) = P_d cos θ/π + (1 − P_d) (n + 1)/(2π) cosⁿ α   (θ < π/2, else 0).
+    /// ```
     Brdf,
     /// Both, combined by multiple importance sampling with the power heuristic, where BRDF
     /// samples pay: where the lights cover half the cosine-weighted hemisphere of a mostly
@@ -28,11 +39,59 @@ pub enum LightSelection {
     Power,
     /// One emitter per sample, chosen through the light tree (Conty Estevez and Kulla 2018)
     /// in proportion to an estimate of its unoccluded contribution at the shading point.
+    ///
+    /// The light tree is a bounding volume hierarchy over the emitters that chooses one for a
+    /// shadow sample in proportion to an estimate of its contribution, in O(log n), after Conty
+    /// Estevez and Kulla, "Importance Sampling of Many Lights with Adaptive Tree Splitting" (HPG 2018),
+    /// as in pbrt-v4's `BVHLightSampler` (§12.6.3).
+    ///
+    /// Each node bounds its emitters' positions (a box, and its bounding sphere of radius r),
+    /// emission directions (a cone of normals, axis w and half-angle θ_o; Lambertian emitters
+    /// spread over θ_e = π/2 beyond it) and power P = Σ L̄_e A (Φ/π, on the scale of an
+    /// irradiance). Seen from a receiver x at distance d > r with normal n, with θ_b the
+    /// half-angle the sphere subtends, θ_w the angle between w and the direction from the node to
+    /// x, and θ_i the angle between n and the direction to the node, the importance
+    ///
+    /// ```text
+    /// I = P / d² · cos θ′ · cos θ′ᵢ,   θ′ = max(0, θ_w − θ_o − θ_b),  θ′ᵢ = max(0, θ_i − θ_b)
+    /// ```
+    ///
+    /// (0 where θ′ ≥ θ_e or θ′ᵢ ≥ π/2: no emitter of the node can reach x's lit side; P/r² for x
+    /// inside the sphere) bounds what the node can send. From the root, a child is chosen with
+    /// probability I_child / (I_left + I_right), the number u rescaled for the next choice; in a
+    /// leaf (up to `LEAF_SIZE` emitters at the root, half as many below) an emitter is chosen
+    /// in proportion to its exact unoccluded irradiance at x (`Emitter::importance`), so a
+    /// scene of a handful of lights is sampled in proportion to what each sends. The probability
+    /// of an emitter is the product of the choices on its path, so `LightTree::pmf` recomputes
+    /// it for a direction that a BRDF sample found. The emitter that x lies on is given
+    /// importance 0: a planar emitter cannot light its own points.
+    ///
+    /// The same boxes find the nearest emitter along a ray (`LightTree::intersect`), which is
+    /// how a BRDF sample learns whether it reaches a light (then one shadow ray checks the way).
     #[default]
     Tree,
 }
 
-/// How a point on the chosen emitter is sampled.
+/// How a point on the chosen emitter is sampled. Emitters are triangles, rectangles (two
+/// triangles of a mesh that form one) and spheres, each with its radiance.
+///
+/// A sample is a direction ω from the receiver x with its solid-angle density p(ω):
+///
+/// - **spherical** (triangle: Arvo 1995; rectangle: Ureña et al. 2013): p = 1/Ω, and with
+///   [`EmitterSampling::Projected`] u is first warped by the bilinear interpolation of the
+///   receiver's cosines toward the square's corners' images, p = bilinear(u)/Ω, so that a
+///   diffuse receiver's estimate f L_e cos θ/p is nearly constant;
+/// - **area** (where the spherical map's f32 error is too large, Ω below the map's
+///   `MIN_SOLID_ANGLE`, or with [`EmitterSampling::Area`]): y uniform on the surface,
+///   p = r²/(A |cos θ_y|);
+/// - **cosine** (Ω above the map's `MAX_SOLID_ANGLE`: the light fills nearly the whole
+///   hemisphere): ω from the receiver's cosine lobe, kept if it hits the emitter,
+///   p = cos θ_x/π;
+/// - **cone** (spheres, from outside): uniform in the cone of directions that hit it.
+///
+/// Which one applies is a function of (x, n) alone (`Emitter::prepare` decides it once per
+/// receiver), so `Emitter::pdf_prepared` evaluates the density of any direction (a BRDF
+/// sample that found the light) for multiple importance sampling.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum EmitterSampling {
     /// Uniformly by area, density r²/(A cos θ_y) in solid angle: unbounded next to the light.
@@ -120,15 +179,15 @@ pub enum EmitterSampling {
 ///     strategy: Strategy::Light,
 ///     selection: LightSelection::All,
 ///     sampling: EmitterSampling::Area,
-/// };
-/// let old = Distributed { direct: plain, ..Distributed::default() }.render(&scene, &geometry);
-/// let new = Distributed::default().render(&scene, &geometry);
-/// // The box's light is one rectangle, sampled by its spherical rectangle except from points
-/// // that see it at grazing angles (less than 2·10⁻³ sr: by area).
-/// let m = new.stats.drawn.light_methods;
-/// assert!(m.spherical_rectangle > 10 * m.area);
-/// assert_eq!(old.stats.drawn.light_methods.spherical_rectangle, 0);
-/// ```
+///   };
+///   let old = Distributed { direct: plain, ..Distributed::default() }.render(&scene, &geometry);
+///   let new = Distributed::default().render(&scene, &geometry);
+///   // The box's light is one rectangle, sampled by its spherical rectangle except from points
+///   // that see it at grazing angles (less than 2·10⁻³ sr: by area).
+///   let m = new.stats.drawn.light_methods;
+///   assert!(m.spherical_rectangle > 10 * m.area);
+///   assert_eq!(old.stats.drawn.light_methods.spherical_rectangle, 0);
+///   ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct DirectLight {
     /// Light samples, BRDF samples, or both.

@@ -156,7 +156,8 @@ fn many_lights(n: usize, seed: u64) -> Scene {
         Vec3::ZERO,
         Vec3::Y,
         45.0,
-        [4, 4],
+        4,
+        4,
     ));
     for i in 0..n {
         let c = rng_vec(&mut rng, -5.0, 5.0);
@@ -265,7 +266,8 @@ fn estimate(
             Vec3::ZERO,
             Vec3::Y,
             45.0,
-            [4, 4],
+            4,
+            4,
         ))
         .material("lamp", Material::emissive(Vec3::ONE))
         .object(ObjectDesc::mesh(

@@ -1,31 +1,5 @@
-//! The light tree: a bounding volume hierarchy over the emitters that chooses one for a shadow
-//! sample in proportion to an estimate of its contribution, in O(log n), after Conty Estevez
-//! and Kulla, "Importance Sampling of Many Lights with Adaptive Tree Splitting" (HPG 2018),
-//! as in pbrt-v4's `BVHLightSampler` (§12.6.3).
-//!
-//! Each node bounds its emitters' positions (a box, and its bounding sphere of radius r),
-//! emission directions (a cone of normals, axis w and half-angle θ_o; Lambertian emitters
-//! spread over θ_e = π/2 beyond it) and power P = Σ L̄_e A (Φ/π, on the scale of an
-//! irradiance). Seen from a receiver x at distance d > r with normal n, with θ_b the
-//! half-angle the sphere subtends, θ_w the angle between w and the direction from the node to
-//! x, and θ_i the angle between n and the direction to the node, the importance
-//!
-//! ```text
-//! I = P / d² · cos θ′ · cos θ′ᵢ,   θ′ = max(0, θ_w − θ_o − θ_b),  θ′ᵢ = max(0, θ_i − θ_b)
-//! ```
-//!
-//! (0 where θ′ ≥ θ_e or θ′ᵢ ≥ π/2: no emitter of the node can reach x's lit side; P/r² for x
-//! inside the sphere) bounds what the node can send. From the root, a child is chosen with
-//! probability I_child / (I_left + I_right), the number u rescaled for the next choice; in a
-//! leaf (up to [`LEAF_SIZE`] emitters at the root, half as many below) an emitter is chosen
-//! in proportion to its exact unoccluded irradiance at x ([`Emitter::importance`]), so a
-//! scene of a handful of lights is sampled in proportion to what each sends. The probability
-//! of an emitter is the product of the choices on its path, so [`LightTree::pmf`] recomputes
-//! it for a direction that a BRDF sample found. The emitter that x lies on is given
-//! importance 0: a planar emitter cannot light its own points.
-//!
-//! The same boxes find the nearest emitter along a ray ([`LightTree::intersect`]), which is
-//! how a BRDF sample learns whether it reaches a light (then one shadow ray checks the way).
+//! The light tree over the emitters (Conty Estevez and Kulla 2018); documented on the
+//! public [`LightSelection::Tree`](crate::LightSelection::Tree).
 
 use std::f32::consts::{FRAC_PI_2, PI};
 
@@ -312,7 +286,7 @@ impl LightTree {
         ids.len() / 2
     }
 
-    /// The importance of node `i` seen from the receiver (see the module docs), with the
+    /// The importance of node `i` seen from the receiver (see [`LightSelection::Tree`](crate::LightSelection::Tree)), with the
     /// angle arithmetic on cosines and sines (pbrt-v4's `cosSubClamped`): no trigonometric
     /// function.
     fn importance(&self, i: u32, rx: &Receiver) -> f32 {
