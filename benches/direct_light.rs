@@ -158,12 +158,9 @@ fn variants() -> [(&'static str, DirectLight); 3] {
 }
 
 fn cornell() {
-    let scene = {
-        let c = strahl::scene::presets::cornell_box();
-        c.clone()
-            .with_camera(c.camera().with_resolution(256, 256))
-            .expect("a valid camera")
-    };
+    let scene = strahl::scene::presets::cornell_box()
+        .with_resolution(256, 256)
+        .expect("a valid camera");
     let geometry = strahl::geometry_of(&scene);
     let covered = strahl::area_light_pixels(&scene);
     let peer = concat!(

@@ -30,10 +30,7 @@ fn main() -> Result<(), Box<dyn Error>> {
             .unwrap_or_else(|| "out/radiosity_raytrace.png".into()),
     );
     let patches: u32 = args.next().map_or(Ok(2000), |s| s.parse())?;
-    let spheres = presets::cornell_box_spheres();
-    let scene = spheres
-        .clone()
-        .with_camera(spheres.camera().with_resolution(size, size))?;
+    let scene = presets::cornell_box_spheres().with_resolution(size, size)?;
     let pipeline = RadiosityTrace {
         radiosity: Radiosity {
             meshing: Meshing::PatchCount(patches),

@@ -16,10 +16,7 @@ use strahl::trace::Whitted;
 
 /// The built-in box without its blocks, plus the two spheres, at `size` × `size` pixels.
 fn scene(size: u32) -> Result<Scene, Box<dyn Error>> {
-    let spheres = presets::cornell_box_spheres();
-    Ok(spheres
-        .clone()
-        .with_camera(spheres.camera().with_resolution(size, size))?)
+    Ok(presets::cornell_box_spheres().with_resolution(size, size)?)
 }
 
 fn main() -> Result<(), Box<dyn Error>> {

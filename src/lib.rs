@@ -4,11 +4,12 @@
 //! the rasterization pipelines of the lecture, and their combination.
 //!
 //! This facade re-exports each crate of the workspace as a module, and
-//! [`glam`](https://docs.rs/glam/0.34), the one vector
-//! library they all share. See [`architecture`] for the crate graph and for the map from lecture
-//! terms to names. Every crate's docs name its items by the crate's own name
-//! (`strahl_scene::Scene`); through the facade the same item is `strahl::scene::Scene`, and
-//! `glam` is `strahl::glam`.
+//! [`glam`](https://docs.rs/glam/0.34), the one vector library they all share. See
+//! [`architecture`] for the crate graph, the conventions and the map from lecture terms to
+//! names. Every crate's docs name its items by the crate's own name (`strahl_scene::Scene`);
+//! through the facade the same item is `strahl::scene::Scene`, and `glam` is `strahl::glam`
+//! ([`paths`] has one example per crate written that way). To measure a render's error
+//! against a reference, leave out the lights' pixels: [`area_light_pixels`].
 //!
 //! | module | crate | what it holds |
 //! | --- | --- | --- |
@@ -66,11 +67,9 @@ pub mod architecture {
 /// ```
 /// let scene = strahl::scene::presets::cornell_box();
 /// let geometry = strahl::geometry_of(&scene);
-/// let render = strahl::trace::Whitted::default().render(
-///     &scene.clone().with_camera(scene.camera().with_resolution(8, 8)).unwrap(),
-///     &geometry,
-/// );
+/// let render = strahl::trace::Whitted::default().render(&scene.with_resolution(8, 8)?, &geometry);
 /// assert_eq!(render.stats.rays.primary, 64);
+/// # Ok::<(), strahl::scene::SceneError>(())
 /// ```
 #[must_use]
 pub fn geometry_of(scene: &scene::Scene) -> bvh::Accelerator {

@@ -2,7 +2,7 @@
 
 use std::fmt::Write as _;
 
-use strahl::scene::{Scene, Shape};
+use strahl::scene::{LightUse, Scene, Shape};
 
 use crate::args::InfoArgs;
 use crate::{Failure, load_scene};
@@ -70,6 +70,14 @@ fn describe(scene: &Scene, name: &str) -> String {
             .collect::<Vec<_>>()
             .join(", ")
     );
+    for (who, uses) in [
+        ("the tracers and the rasterizer", LightUse::All),
+        ("radiosity", LightUse::Emitters),
+    ] {
+        if let Some(u) = scene.unlit(uses) {
+            let _ = writeln!(s, "warning for {who}: {u}");
+        }
+    }
     let f = scene.features();
     let on: Vec<&str> = [
         ("transparency", f.transparency),
@@ -111,5 +119,14 @@ mod tests {
         assert!(s.contains("primitives: 38"));
         assert!(s.contains("lights: 0 point, 1 area"));
         assert!(s.contains("features: area lights"));
+        assert!(!s.contains("warning"));
+        let dark = strahl::scene::presets::cornell_box()
+            .to_builder()
+            .retain_objects(|o| o.name != "light")
+            .build()
+            .unwrap();
+        let s = describe(&dark, "dark");
+        assert!(s.contains("warning for the tracers and the rasterizer: the scene has no light"));
+        assert!(s.contains("warning for radiosity: the scene has no light"));
     }
 }

@@ -48,7 +48,7 @@ use crate::whitted::Whitted;
 /// use strahl_trace::Distributed;
 ///
 /// let scene = strahl_scene::presets::cornell_box();
-/// let scene = scene.clone().with_camera(scene.camera().with_resolution(8, 8)).unwrap();
+/// let scene = scene.clone().with_resolution(8, 8).unwrap();
 /// let render = Distributed::default().render(&scene, &PrimitiveList::new(scene.primitives().0));
 /// assert!(render.stats.drawn.light > 0 && render.stats.drawn.lens == 0);
 /// ```

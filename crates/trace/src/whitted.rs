@@ -54,7 +54,7 @@ impl Default for Adaptive {
 /// use strahl_trace::Whitted;
 ///
 /// let scene = strahl_scene::presets::cornell_box();
-/// let scene = scene.clone().with_camera(scene.camera().with_resolution(16, 16)).unwrap();
+/// let scene = scene.clone().with_resolution(16, 16).unwrap();
 /// let geometry = PrimitiveList::new(scene.primitives().0);
 /// let image = Whitted::default().render(&scene, &geometry).film.to_image();
 /// assert!(image.mean().max_element() > 0.0);

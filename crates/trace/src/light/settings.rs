@@ -172,7 +172,7 @@ pub enum EmitterSampling {
 /// use strahl_trace::{DirectLight, Distributed, EmitterSampling, LightSelection, Strategy};
 ///
 /// let scene = strahl_scene::presets::cornell_box();
-/// let scene = scene.clone().with_camera(scene.camera().with_resolution(8, 8)).unwrap();
+/// let scene = scene.clone().with_resolution(8, 8).unwrap();
 /// let geometry = PrimitiveList::new(scene.primitives().0);
 /// // The estimator before solid angles: every light, by area, light samples only.
 /// let plain = DirectLight {
