@@ -506,6 +506,86 @@ mod tests {
         Cli::command().debug_assert();
     }
 
+    /// Every flag `tracer_flags` and `radiosity_flags` report is in `FLAG_PIPELINES` (or is
+    /// for every pipeline), and every flag of the table is reported when given.
+    #[test]
+    fn the_flag_table_covers_every_flag() {
+        let every = [
+            "strahl",
+            "render",
+            "--spp",
+            "2",
+            "--pattern",
+            "grid",
+            "--adaptive",
+            "--adaptive-threshold",
+            "0.1",
+            "--adaptive-depth",
+            "2",
+            "--max-depth",
+            "2",
+            "--min-weight",
+            "0.1",
+            "--fresnel",
+            "--ray-tree",
+            "0,0",
+            "--light-samples",
+            "2",
+            "--direct",
+            "mis",
+            "--light-selection",
+            "tree",
+            "--emitter-sampling",
+            "area",
+            "--aperture-radius",
+            "1",
+            "--focus-distance",
+            "1",
+            "--shutter",
+            "0,1",
+            "--patches",
+            "9",
+            "--form-factors",
+            "raycast",
+            "--hemicube-resolution",
+            "8",
+            "--ff-rays",
+            "8",
+            "--raycast-emitters",
+            "--ff-points",
+            "2",
+            "--solver",
+            "jacobi",
+            "--tolerance",
+            "0.1",
+            "--max-iterations",
+            "2",
+            "--no-reciprocity",
+            "--radiosity-out",
+            "m.ply",
+        ];
+        let Command::Render(a) = Cli::try_parse_from(every).expect("parses").command else {
+            panic!("not render");
+        };
+        let given: Vec<&str> = a
+            .tracer_flags()
+            .into_iter()
+            .chain(a.radiosity_flags())
+            .collect();
+        for flag in &given {
+            let everywhere = ["--spp", "--pattern"].contains(flag);
+            let listed = FLAG_PIPELINES.iter().any(|(f, _)| f == flag);
+            assert!(everywhere != listed, "{flag}: in the table {listed}");
+        }
+        for (flag, _) in FLAG_PIPELINES {
+            // --patch-area conflicts with --patches: the one not given above.
+            assert!(
+                given.contains(flag) || *flag == "--patch-area",
+                "{flag} is never reported"
+            );
+        }
+    }
+
     #[test]
     fn pixels_parse() {
         assert_eq!(pixel("8,9"), Ok(Pixel { x: 8, y: 9 }));
