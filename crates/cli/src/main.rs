@@ -25,6 +25,7 @@
 
 mod args;
 mod compare;
+mod flags;
 mod info;
 mod radiosity;
 mod render;

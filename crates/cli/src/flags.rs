@@ -1,0 +1,173 @@
+//! Which `--pipeline` takes which flag, and the one-line message for a flag in the wrong place.
+
+use crate::args::{Pipeline, RenderArgs};
+
+/// The pipelines that take each render flag that is not for every pipeline.
+const FLAG_PIPELINES: &[(&str, &[Pipeline])] = {
+    use Pipeline::{Distributed as D, Radiosity as R, RadiosityTrace as RT, Whitted as W};
+    &[
+        ("--adaptive", &[W, D]),
+        ("--adaptive-threshold", &[W, D]),
+        ("--adaptive-depth", &[W, D]),
+        ("--ray-tree", &[W, D]),
+        ("--max-depth", &[W, D, RT]),
+        ("--min-weight", &[W, D, RT]),
+        ("--fresnel", &[W, D, RT]),
+        ("--light-samples", &[D, RT]),
+        ("--direct", &[D, RT]),
+        ("--light-selection", &[D, RT]),
+        ("--emitter-sampling", &[D, RT]),
+        ("--aperture-radius", &[D, RT]),
+        ("--focus-distance", &[D, RT]),
+        ("--shutter", &[D, RT]),
+        ("--patch-area", &[R, RT]),
+        ("--patches", &[R, RT]),
+        ("--form-factors", &[R, RT]),
+        ("--hemicube-resolution", &[R, RT]),
+        ("--ff-rays", &[R, RT]),
+        ("--raycast-emitters", &[R, RT]),
+        ("--ff-points", &[R, RT]),
+        ("--solver", &[R, RT]),
+        ("--tolerance", &[R, RT]),
+        ("--max-iterations", &[R, RT]),
+        ("--no-reciprocity", &[R, RT]),
+        ("--radiosity-out", &[R, RT]),
+    ]
+};
+
+impl RenderArgs {
+    /// Checks that every flag given is one `--pipeline` takes: otherwise one line naming the
+    /// flags and the pipelines that take them, e.g. `--light-samples needs --pipeline
+    /// distributed or radiosity-trace, not --pipeline whitted`.
+    pub(crate) fn check_pipeline(&self) -> Result<(), String> {
+        let given: Vec<&str> = self
+            .tracer_flags()
+            .into_iter()
+            .chain(self.radiosity_flags())
+            .collect();
+        let mut groups: Vec<(&[Pipeline], Vec<&str>)> = Vec::new();
+        for (flag, takers) in FLAG_PIPELINES {
+            if !given.contains(flag) || takers.contains(&self.pipeline) {
+                continue;
+            }
+            match groups.iter_mut().find(|(t, _)| t == takers) {
+                Some((_, flags)) => flags.push(flag),
+                None => groups.push((takers, vec![flag])),
+            }
+        }
+        if groups.is_empty() {
+            return Ok(());
+        }
+        let parts: Vec<String> = groups
+            .iter()
+            .map(|(takers, flags)| {
+                let names: Vec<&str> = takers.iter().map(|p| p.name()).collect();
+                let names = match names.split_last() {
+                    Some((last, [])) => (*last).to_string(),
+                    Some((last, rest)) => format!("{} or {last}", rest.join(", ")),
+                    None => String::new(),
+                };
+                let verb = if flags.len() == 1 { "needs" } else { "need" };
+                format!("{} {verb} --pipeline {names}", flags.join(", "))
+            })
+            .collect();
+        let hint = match self.pipeline {
+            Pipeline::Whitted => {
+                " (Whitted has a pinhole camera, no shutter and no area-light sampling)"
+            }
+            _ => "",
+        };
+        Err(format!(
+            "{}, not --pipeline {}{hint}",
+            parts.join("; "),
+            self.pipeline.name()
+        ))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::args::{Cli, Command};
+    use clap::Parser as _;
+
+    /// Every flag `tracer_flags` and `radiosity_flags` report is in `FLAG_PIPELINES` (or is
+    /// for every pipeline), and every flag of the table is reported when given.
+    #[test]
+    fn the_flag_table_covers_every_flag() {
+        let every = [
+            "strahl",
+            "render",
+            "--spp",
+            "2",
+            "--pattern",
+            "grid",
+            "--adaptive",
+            "--adaptive-threshold",
+            "0.1",
+            "--adaptive-depth",
+            "2",
+            "--max-depth",
+            "2",
+            "--min-weight",
+            "0.1",
+            "--fresnel",
+            "--ray-tree",
+            "0,0",
+            "--light-samples",
+            "2",
+            "--direct",
+            "mis",
+            "--light-selection",
+            "tree",
+            "--emitter-sampling",
+            "area",
+            "--aperture-radius",
+            "1",
+            "--focus-distance",
+            "1",
+            "--shutter",
+            "0,1",
+            "--patches",
+            "9",
+            "--form-factors",
+            "raycast",
+            "--hemicube-resolution",
+            "8",
+            "--ff-rays",
+            "8",
+            "--raycast-emitters",
+            "--ff-points",
+            "2",
+            "--solver",
+            "jacobi",
+            "--tolerance",
+            "0.1",
+            "--max-iterations",
+            "2",
+            "--no-reciprocity",
+            "--radiosity-out",
+            "m.ply",
+        ];
+        let Command::Render(a) = Cli::try_parse_from(every).expect("parses").command else {
+            panic!("not render");
+        };
+        let given: Vec<&str> = a
+            .tracer_flags()
+            .into_iter()
+            .chain(a.radiosity_flags())
+            .collect();
+        for flag in &given {
+            let everywhere = ["--spp", "--pattern"].contains(flag);
+            let listed = FLAG_PIPELINES.iter().any(|(f, _)| f == flag);
+            assert!(everywhere != listed, "{flag}: in the table {listed}");
+        }
+        for (flag, _) in FLAG_PIPELINES {
+            // --patch-area conflicts with --patches: the one not given above.
+            assert!(
+                given.contains(flag) || *flag == "--patch-area",
+                "{flag} is never reported"
+            );
+        }
+    }
+}
