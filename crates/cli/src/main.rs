@@ -92,12 +92,8 @@ fn warn_unlit(pipeline: &str, unlit: Option<strahl::scene::Unlit>) {
 }
 
 /// `unlit` as a JSON value, as `strahl::trace::RenderStats::to_json` writes it.
-fn unlit_json(unlit: Option<strahl::scene::Unlit>) -> &'static str {
-    match unlit {
-        None => "null",
-        Some(strahl::scene::Unlit::NoLight) => "\"no_light\"",
-        Some(strahl::scene::Unlit::PointLightsOnly { .. }) => "\"point_lights_only\"",
-    }
+fn unlit_json(unlit: Option<strahl::scene::Unlit>) -> String {
+    unlit.map_or_else(|| "null".to_owned(), |u| format!("\"{}\"", u.name()))
 }
 
 /// Writes `text` to `path`, creating its folder.

@@ -144,6 +144,18 @@ pub enum Unlit {
     },
 }
 
+impl Unlit {
+    /// A short machine-readable name: `"no_light"` or `"point_lights_only"` (the value of
+    /// `unlit` in the renders' JSON statistics).
+    #[must_use]
+    pub const fn name(&self) -> &'static str {
+        match self {
+            Self::NoLight => "no_light",
+            Self::PointLightsOnly { .. } => "point_lights_only",
+        }
+    }
+}
+
 impl fmt::Display for Unlit {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {

@@ -173,11 +173,8 @@ impl RenderStats {
             d.mis_weighted,
             d.dropped,
             d.gloss,
-            match self.unlit {
-                None => "null",
-                Some(Unlit::NoLight) => "\"no_light\"",
-                Some(Unlit::PointLightsOnly { .. }) => "\"point_lights_only\"",
-            }
+            self.unlit
+                .map_or_else(|| "null".to_owned(), |u| format!("\"{}\"", u.name()))
         )
     }
 }
