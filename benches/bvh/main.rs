@@ -22,8 +22,8 @@ use std::fmt::Write as _;
 use std::time::Instant;
 
 use rayon::prelude::*;
-use strahl::bvh::{Bvh, Layout, LightBuffer, Quality};
-use strahl::geometry::{Intersect, PrimitiveList, Ray};
+use strahl::bvh::{Bvh, Isa, Layout, LightBuffer, Quality};
+use strahl::geometry::{Intersect, PrimitiveList, Ray, TraversalStats};
 use strahl::glam::Vec3;
 
 struct Report {
@@ -58,11 +58,21 @@ fn throughput(
     threads: usize,
     rounds: usize,
 ) -> Vec<f64> {
+    // `BVH_BENCH_ONLY=label` runs only the queries whose label contains it (and the first,
+    // for the agreement check): for `perf record` of one traversal.
+    let only = std::env::var("BVH_BENCH_ONLY").ok();
+    let skip =
+        |k: usize, name: &str| k > 0 && only.as_ref().is_some_and(|o| !name.contains(o.as_str()));
     let pool = pool(threads);
     let mut times = vec![Vec::new(); queries.len()];
     let mut counts = vec![0usize; queries.len()];
     for _ in 0..rounds {
-        for (k, (_, q)) in queries.iter().enumerate() {
+        for (k, (name, q)) in queries.iter().enumerate() {
+            if skip(k, name) {
+                times[k].push(f64::INFINITY);
+                counts[k] = counts[0];
+                continue;
+            }
             let start = Instant::now();
             let hits: usize = pool.install(|| {
                 rays.par_chunks(1024)
@@ -155,6 +165,9 @@ fn build_section(report: &mut Report, quick: bool) {
     }
 }
 
+/// The label of the default tree in the trace tables.
+const FAST: &str = "strahl Bvh Fast";
+
 fn trace_section(report: &mut Report, quick: bool) {
     let res = if quick { 256 } else { 512 };
     let mut meshes = vec![(
@@ -180,11 +193,18 @@ fn trace_section(report: &mut Report, quick: bool) {
         let (eye, target, light, tris) = sphere_case(n);
         meshes.push((name, tris, eye, target, light));
     }
+    // `BVH_BENCH_MESH=name` traces only the meshes whose name contains it.
+    let mesh = std::env::var("BVH_BENCH_MESH").ok();
     for (name, tris, eye, target, light) in meshes {
+        if mesh.as_ref().is_some_and(|m| !name.contains(m.as_str())) {
+            continue;
+        }
         let prims = scenes::primitives(&tris);
         let list = PrimitiveList::new(prims.clone());
         let fast = Bvh::with_quality(&prims, Quality::Fast);
+        let scalar = fast.clone().with_isa(Isa::Scalar);
         let medium = Bvh::with_quality(&prims, Quality::Medium);
+        let compressed = Bvh::with_layout(&prims, Quality::Fast, Layout::Compressed);
         let binary = Bvh::with_layout(&prims, Quality::Fast, Layout::Binary);
         let raw = obvhs_raw::Raw::new(&tris, obvhs::BvhBuildParams::medium_build());
         #[cfg(feature = "embree")]
@@ -200,24 +220,26 @@ fn trace_section(report: &mut Report, quick: bool) {
         ] {
             let occl = kind == "shadow";
             let mut queries: Vec<(&str, Query<'_>)> = Vec::new();
+            // The default tree (wide layout, the CPU's best kernels) first, then the same tree
+            // with the scalar kernels, the other layouts, and the raw obvhs traversal.
+            let strahl: [(&str, &Bvh); 5] = [
+                (FAST, &fast),
+                ("strahl Bvh Fast, scalar kernels", &scalar),
+                ("strahl Bvh Medium", &medium),
+                ("strahl Bvh Fast compressed (old)", &compressed),
+                ("strahl Bvh Fast binary", &binary),
+            ];
+            for (label, bvh) in strahl {
+                if occl {
+                    queries.push((label, Box::new(move |r| bvh.occluded(r))));
+                } else {
+                    queries.push((label, Box::new(move |r| bvh.intersect(r).is_some())));
+                }
+            }
             if occl {
-                queries.push(("strahl Bvh Fast", Box::new(|r| fast.occluded(r))));
-                queries.push(("strahl Bvh Medium", Box::new(|r| medium.occluded(r))));
-                queries.push(("strahl Bvh Fast binary", Box::new(|r| binary.occluded(r))));
                 queries.push(("obvhs CwBvh (raw)", Box::new(|r| raw.cw_occluded(r))));
-                queries.push(("obvhs Bvh2 (raw)", Box::new(|r| raw.b2_occluded(r))));
             } else {
-                queries.push(("strahl Bvh Fast", Box::new(|r| fast.intersect(r).is_some())));
-                queries.push((
-                    "strahl Bvh Medium",
-                    Box::new(|r| medium.intersect(r).is_some()),
-                ));
-                queries.push((
-                    "strahl Bvh Fast binary",
-                    Box::new(|r| binary.intersect(r).is_some()),
-                ));
                 queries.push(("obvhs CwBvh (raw)", Box::new(|r| raw.cw_closest(r))));
-                queries.push(("obvhs Bvh2 (raw)", Box::new(|r| raw.b2_closest(r))));
             }
             #[cfg(feature = "embree")]
             {
@@ -229,6 +251,32 @@ fn trace_section(report: &mut Report, quick: bool) {
                 }
             }
             let _ = coherent;
+            // The per-stage breakdown: node visits and primitive tests per ray.
+            for (label, bvh) in [
+                (FAST, &fast),
+                ("strahl Bvh Fast compressed (old)", &compressed),
+            ] {
+                let mut stats = TraversalStats::default();
+                for r in rays.iter() {
+                    if occl {
+                        bvh.occluded_counted(r, &mut stats);
+                    } else {
+                        bvh.intersect_counted(r, &mut stats);
+                    }
+                }
+                let n = rays.len() as f64;
+                report.row(
+                    "trace",
+                    &case,
+                    &format!("{kind}, {label}, node visits per ray"),
+                    stats.node_visits as f64 / n,
+                    "",
+                    &format!(
+                        "{:.2} primitive tests per ray",
+                        stats.primitive_tests as f64 / n
+                    ),
+                );
+            }
             for threads in [1, 2] {
                 let rates = throughput(rays, &queries, threads, if quick { 3 } else { 5 });
                 let base = rates[queries

@@ -9,8 +9,6 @@ use strahl::geometry::{Ray, Triangle};
 pub(crate) struct Raw {
     cw: obvhs::cwbvh::CwBvh,
     cw_tris: Vec<obvhs::triangle::Triangle>,
-    b2: obvhs::bvh2::Bvh2,
-    b2_tris: Vec<obvhs::triangle::Triangle>,
 }
 
 fn convert(t: &Triangle) -> obvhs::triangle::Triangle {
@@ -30,24 +28,13 @@ impl Raw {
     pub(crate) fn new(tris: &[Triangle], params: BvhBuildParams) -> Self {
         let o: Vec<_> = tris.iter().map(convert).collect();
         let cw = obvhs::cwbvh::builder::build_cwbvh_from_tris(&o, params, &mut Duration::default());
-        let b2 = obvhs::bvh2::builder::build_bvh2_from_tris(&o, params, &mut Duration::default());
         // Re-laid in leaf order, as obvhs's documentation recommends.
         let cw_tris = cw
             .primitive_indices
             .iter()
             .map(|&i| o[i as usize])
             .collect();
-        let b2_tris = b2
-            .primitive_indices
-            .iter()
-            .map(|&i| o[i as usize])
-            .collect();
-        Self {
-            cw,
-            cw_tris,
-            b2,
-            b2_tris,
-        }
+        Self { cw, cw_tris }
     }
 
     fn ray(r: &Ray) -> obvhs::ray::Ray {
@@ -65,18 +52,5 @@ impl Raw {
         !self
             .cw
             .ray_traverse_miss(Self::ray(r), |ray, id| self.cw_tris[id].intersect(ray))
-    }
-
-    pub(crate) fn b2_closest(&self, r: &Ray) -> bool {
-        let mut hit = RayHit::none();
-        self.b2.ray_traverse(Self::ray(r), &mut hit, |ray, id| {
-            self.b2_tris[id].intersect(ray)
-        })
-    }
-
-    pub(crate) fn b2_occluded(&self, r: &Ray) -> bool {
-        !self
-            .b2
-            .ray_traverse_miss(Self::ray(r), |ray, id| self.b2_tris[id].intersect(ray))
     }
 }

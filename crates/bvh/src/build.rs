@@ -1,5 +1,5 @@
-//! The pieces of [`crate::Bvh`] that are not its traversal loop: the SIMD slab test of the
-//! binary layout and the build (obvhs's PLOC, reinsertion, and the wide or binary layout).
+//! The pieces of [`crate::Bvh`] that are not its traversal loops: the SIMD slab test of the
+//! binary layout and the build (obvhs's PLOC, reinsertion, leaf collapse, the compressed layout).
 
 use glam::Vec3A;
 use obvhs::{
@@ -65,14 +65,19 @@ pub(crate) fn build_tree(boxes: &[ObvhsAabb], p: BvhBuildParams, layout: Layout)
     let mut reinsertion = ReinsertionOptimizer::default();
     reinsertion.run(&mut bvh2, p.reinsertion_batch_ratio, None);
     let depth = tree_depth(&bvh2);
-    if layout == Layout::Wide && depth <= WIDE_MAX_BINARY_DEPTH {
+    if layout == Layout::Compressed && depth <= WIDE_MAX_BINARY_DEPTH {
         let wide = bvh2_to_cwbvh(&bvh2, p.max_prims_per_leaf.clamp(1, 3), true, false);
-        return (Tree::Wide(wide), depth);
+        return (Tree::Compressed(wide), depth);
     }
     // As obvhs's `build_bvh2`: SAH leaf collapse and a second reinsertion pass.
+    // The wide layout's leaves are blocks of four triangles.
+    let max_leaf = match layout {
+        Layout::Wide => crate::wide::LANES as u32,
+        Layout::Compressed | Layout::Binary => 255,
+    };
     collapse(
         &mut bvh2,
-        p.max_prims_per_leaf.clamp(1, 255),
+        p.max_prims_per_leaf.clamp(1, max_leaf),
         p.collapse_traversal_cost,
     );
     let ratio = p.reinsertion_batch_ratio * p.post_collapse_reinsertion_batch_ratio_multiplier;

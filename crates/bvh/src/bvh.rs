@@ -18,13 +18,17 @@
 //! Moving primitives (a displacement `m` over the shutter interval) are bounded by their swept
 //! boxes `B ∪ (B + m)`; the leaf test places the primitive at `p + time · m` for the ray's time.
 
-use glam::{UVec2, Vec3, Vec3A};
+use std::sync::OnceLock;
+
+use glam::{UVec2, Vec2, Vec3, Vec3A};
 use obvhs::{BvhBuildParams, aabb::Aabb as ObvhsAabb, bvh2::Bvh2, cwbvh::CwBvh};
 use strahl_geometry::{
     Aabb, ClosestHit, Hit, Intersect, Primitive, Ray, TraversalStats, WatertightRay,
 };
 
 use crate::build::{Slab, build_tree};
+use crate::simd::Avx2;
+use crate::wide::{self, Block, Kernel, LaneHits, LeafRay, Leaves, Scalar, Wide};
 
 /// How much effort the build spends on tree quality, mapped onto obvhs's build presets.
 ///
@@ -73,13 +77,60 @@ impl Quality {
 /// The node layout a [`Bvh`] is traversed in.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub enum Layout {
-    /// obvhs's compressed 8-wide nodes (Ylitie, Karras and Laine 2017), traversed by obvhs's
-    /// SIMD node test with strahl's leaf test. The faster layout (see the `bvh` benchmark).
+    /// strahl's own 8-wide nodes with their boxes in structure-of-arrays form and leaves of up
+    /// to four triangles, traversed with SIMD node and leaf tests chosen at run time
+    /// ([`Isa`]). The fastest layout (see the `bvh` benchmark).
     #[default]
     Wide,
+    /// obvhs's compressed 8-wide nodes (Ylitie, Karras and Laine 2017), traversed by obvhs's
+    /// node test (SSE2, one ray) with strahl's leaf test: the default before `Wide`, kept for
+    /// comparison. Trees too deep for its fixed stack are built `Binary`.
+    Compressed,
     /// Binary nodes traversed front to back by strahl's own loop with the conservative slab
-    /// test; used when a tree is too deep for the wide traversal's fixed stack.
+    /// test.
     Binary,
+}
+
+/// The instruction set of the [`Layout::Wide`] traversal's node and leaf tests.
+///
+/// Every variant gives bit-identical hits and occlusion answers (tested on the same rays), so
+/// the choice changes only the speed. [`Isa::detect`] picks the best one the CPU has when a
+/// tree is built; the environment variable `STRAHL_BVH_ISA=scalar` forces [`Isa::Scalar`]
+/// (for comparisons and tests), and [`Bvh::with_isa`] chooses per tree.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum Isa {
+    /// Plain Rust, lane by lane; the compiler vectorises parts of it for the target's baseline
+    /// (SSE2 on x86-64, NEON on AArch64). Runs everywhere.
+    Scalar,
+    /// AVX2: the eight boxes of a node in one 256-bit test, the four triangles of a leaf
+    /// block in one 128-bit watertight test.
+    Avx2,
+}
+
+impl Isa {
+    /// The best instruction set this CPU runs, or [`Isa::Scalar`] if the environment variable
+    /// `STRAHL_BVH_ISA` is `scalar` (read once per process).
+    #[must_use]
+    pub fn detect() -> Self {
+        static BEST: OnceLock<Isa> = OnceLock::new();
+        *BEST.get_or_init(|| {
+            let forced = std::env::var("STRAHL_BVH_ISA").is_ok_and(|v| v == "scalar");
+            if !forced && Self::Avx2.is_supported() {
+                Self::Avx2
+            } else {
+                Self::Scalar
+            }
+        })
+    }
+
+    /// Whether this CPU runs it.
+    #[must_use]
+    pub fn is_supported(self) -> bool {
+        match self {
+            Self::Scalar => true,
+            Self::Avx2 => Avx2::detect().is_some(),
+        }
+    }
 }
 
 /// Depth up to which the traversal stack lives on the machine stack.
@@ -88,7 +139,8 @@ const STACK: usize = 64;
 #[derive(Clone)]
 pub(crate) enum Tree {
     Binary(Bvh2),
-    Wide(CwBvh),
+    Compressed(CwBvh),
+    Wide(Wide),
 }
 
 /// The wide traversal's stack holds 32 node groups; binary trees up to this depth convert to
@@ -135,6 +187,8 @@ pub struct Bvh {
     len: usize,
     aabb: Aabb,
     depth: usize,
+    /// The AVX2 kernels, if this tree uses them.
+    avx2: Option<Avx2>,
 }
 
 impl std::fmt::Debug for Bvh {
@@ -145,6 +199,8 @@ impl std::fmt::Debug for Bvh {
             .field("depth", &self.depth)
             .field("moving", &!self.motion.is_empty())
             .field("aabb", &self.aabb)
+            .field("layout", &self.layout())
+            .field("isa", &self.isa())
             .finish()
     }
 }
@@ -237,17 +293,26 @@ impl Bvh {
         let (tree, depth) = build_tree(&boxes, quality.params(), layout);
         let indices = match &tree {
             Tree::Binary(t) => &t.primitive_indices,
-            Tree::Wide(t) => &t.primitive_indices,
+            Tree::Compressed(t) => &t.primitive_indices,
+            Tree::Wide(_) => unreachable!("build_tree makes binary or compressed trees"),
         };
         let order = |k: &u32| keep[*k as usize];
-        let primitives_laid = indices.iter().map(|k| primitives[order(k)]).collect();
+        let primitives_laid: Vec<Primitive> =
+            indices.iter().map(|k| primitives[order(k)]).collect();
         let ids = indices.iter().map(|k| order(k) as u32).collect();
         let motion = if moving {
             indices.iter().map(|k| motion[order(k)]).collect()
         } else {
             Vec::new()
         };
+        let tree = match tree {
+            Tree::Binary(t) if layout == Layout::Wide => {
+                Tree::Wide(Wide::new(&t, &primitives_laid, moving))
+            }
+            other => other,
+        };
         Self {
+            avx2: (Isa::detect() == Isa::Avx2).then(Avx2::detect).flatten(),
             tree,
             primitives: primitives_laid,
             ids,
@@ -276,11 +341,12 @@ impl Bvh {
         self.aabb
     }
 
-    /// The number of nodes (binary layout: leaves included; wide layout: 8-wide nodes).
+    /// The number of nodes (binary layout: leaves included; wide layouts: 8-wide nodes).
     #[must_use]
     pub fn node_count(&self) -> usize {
         match &self.tree {
             Tree::Binary(t) => t.nodes.len(),
+            Tree::Compressed(t) => t.nodes.len(),
             Tree::Wide(t) => t.nodes.len(),
         }
     }
@@ -290,8 +356,34 @@ impl Bvh {
     pub fn layout(&self) -> Layout {
         match self.tree {
             Tree::Binary(_) => Layout::Binary,
+            Tree::Compressed(_) => Layout::Compressed,
             Tree::Wide(_) => Layout::Wide,
         }
+    }
+
+    /// The instruction set of the node and leaf tests ([`Layout::Wide`]; the other layouts
+    /// have one traversal each and report [`Isa::Scalar`]).
+    #[must_use]
+    pub fn isa(&self) -> Isa {
+        match (&self.tree, self.avx2) {
+            (Tree::Wide(_), Some(_)) => Isa::Avx2,
+            _ => Isa::Scalar,
+        }
+    }
+
+    /// The same tree traversed with the given instruction set (identical answers, another
+    /// speed); without effect on layouts other than [`Layout::Wide`].
+    ///
+    /// # Panics
+    /// If this CPU does not run `isa` ([`Isa::is_supported`]).
+    #[must_use]
+    pub fn with_isa(mut self, isa: Isa) -> Self {
+        assert!(isa.is_supported(), "this CPU does not run {isa:?}");
+        self.avx2 = match isa {
+            Isa::Scalar => None,
+            Isa::Avx2 => Avx2::detect(),
+        };
+        self
     }
 
     /// The number of binary levels below the root (0 for a single leaf or an empty tree).
@@ -312,7 +404,14 @@ impl Bvh {
     fn traverse(&self, ray: &Ray, stats: &mut TraversalStats, visit: &mut impl Visit) {
         match &self.tree {
             Tree::Binary(tree) => self.traverse_binary(tree, ray, stats, visit),
-            Tree::Wide(tree) => self.traverse_wide(tree, ray, stats, visit),
+            Tree::Compressed(tree) => self.traverse_compressed(tree, ray, stats, visit),
+            Tree::Wide(tree) => {
+                let mut leaves = WideLeaves { bvh: self, visit };
+                stats.node_visits += match self.avx2 {
+                    Some(k) => k.traverse(tree, ray, &mut leaves),
+                    None => wide::traverse(Scalar, tree, ray, &mut leaves),
+                };
+            }
         }
     }
 
@@ -324,7 +423,7 @@ impl Bvh {
     /// 128·m, far beyond the scene for rays of unit length, and nodes are conservative for
     /// the caller's ray up to that distance thanks to the primitive boxes' padding.
     #[inline(always)]
-    fn traverse_wide(
+    fn traverse_compressed(
         &self,
         tree: &CwBvh,
         ray: &Ray,
@@ -452,8 +551,10 @@ impl Bvh {
     #[inline(always)]
     fn closest(&self, ray: &Ray, stats: &mut TraversalStats) -> Option<Hit> {
         stats.rays += 1;
+        let hit = ClosestHit::new(ray);
         let mut visit = Closest {
-            hit: ClosestHit::new(ray),
+            leaf: LeafRay::new(ray, hit.prepared()),
+            hit,
             time: ray.time,
         };
         self.traverse(ray, stats, &mut visit);
@@ -464,9 +565,11 @@ impl Bvh {
     #[inline(always)]
     fn any(&self, ray: &Ray, stats: &mut TraversalStats) -> bool {
         stats.shadow_rays += 1;
+        let tri = WatertightRay::new(ray);
         let mut visit = Any {
             ray: *ray,
-            tri: WatertightRay::new(ray),
+            tri,
+            leaf: LeafRay::new(ray, &tri),
             blocked: false,
             tests: 0,
         };
@@ -479,19 +582,46 @@ impl Bvh {
 
 /// What a traversal does at the leaves.
 trait Visit {
+    /// Whether the nearest hit is wanted (see [`Leaves::ORDERED`]).
+    const ORDERED: bool;
     /// The current end of the ray's interval.
     fn t_max(&self) -> f32;
     /// Tests the primitives `first..first + count` (leaf order); `false` stops the traversal.
     fn leaf(&mut self, bvh: &Bvh, first: usize, count: usize) -> bool;
+    /// Tests a block of the wide layout; `false` stops the traversal.
+    fn block<K: Kernel>(&mut self, bvh: &Bvh, kernel: K, block: &Block) -> bool;
+}
+
+/// A [`Visit`] as the wide traversal sees it.
+struct WideLeaves<'a, V> {
+    bvh: &'a Bvh,
+    visit: &'a mut V,
+}
+
+impl<V: Visit> Leaves for WideLeaves<'_, V> {
+    const ORDERED: bool = V::ORDERED;
+
+    #[inline(always)]
+    fn t_max(&self) -> f32 {
+        self.visit.t_max()
+    }
+
+    #[inline(always)]
+    fn block<K: Kernel>(&mut self, kernel: K, block: &Block) -> bool {
+        self.visit.block(self.bvh, kernel, block)
+    }
 }
 
 /// Closest hit: every leaf the ray reaches before the closest hit so far.
 struct Closest {
     hit: ClosestHit,
+    leaf: LeafRay,
     time: f32,
 }
 
 impl Visit for Closest {
+    const ORDERED: bool = true;
+
     #[inline(always)]
     fn t_max(&self) -> f32 {
         self.hit.t_max()
@@ -509,17 +639,48 @@ impl Visit for Closest {
         }
         true
     }
+
+    #[inline(always)]
+    fn block<K: Kernel>(&mut self, bvh: &Bvh, kernel: K, b: &Block) -> bool {
+        let first = b.first as usize;
+        if !b.triangles {
+            return self.leaf(bvh, first, b.count as usize);
+        }
+        self.hit.count_tests(u64::from(b.count));
+        let mut h = LaneHits::default();
+        let mut mask = kernel.block(b, &self.leaf, self.hit.t_max(), &mut h);
+        // The candidates passed against the interval at the block's start; in leaf order each
+        // must still beat the hits before it, as the one-by-one test would require.
+        while mask != 0 {
+            let i = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            let t_max = self.hit.t_max();
+            if h.t_signed[i] < t_max * h.det_abs[i] && h.t[i] < t_max {
+                let uv = Vec2::new(h.b1[i], h.b2[i]);
+                let hit = Hit {
+                    t: h.t[i],
+                    primitive: 0,
+                    uv,
+                };
+                self.hit.record_triangle(hit, bvh.ids[first + i]);
+            }
+        }
+        true
+    }
 }
 
 /// Occlusion: stop at the first blocker.
 struct Any {
     ray: Ray,
     tri: WatertightRay,
+    leaf: LeafRay,
     blocked: bool,
     tests: u64,
 }
 
 impl Visit for Any {
+    const ORDERED: bool = false;
+
     #[inline(always)]
     fn t_max(&self) -> f32 {
         self.ray.t_max
@@ -545,6 +706,17 @@ impl Visit for Any {
             }
         }
         true
+    }
+
+    #[inline(always)]
+    fn block<K: Kernel>(&mut self, bvh: &Bvh, kernel: K, b: &Block) -> bool {
+        if !b.triangles {
+            return self.leaf(bvh, b.first as usize, b.count as usize);
+        }
+        self.tests += u64::from(b.count);
+        let mut h = LaneHits::default();
+        self.blocked = kernel.block(b, &self.leaf, self.ray.t_max, &mut h) != 0;
+        !self.blocked
     }
 }
 

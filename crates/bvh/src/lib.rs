@@ -28,10 +28,12 @@ pub mod bvh;
 mod counter;
 pub mod light_buffer;
 pub mod octree;
+mod simd;
+mod wide;
 
 pub use auto::{Accelerator, BRUTE_FORCE_MAX_PRIMITIVES};
 #[doc(inline)]
-pub use bvh::{Bvh, Layout, Quality};
+pub use bvh::{Bvh, Isa, Layout, Quality};
 #[doc(inline)]
 pub use light_buffer::LightBuffer;
 #[doc(inline)]

@@ -1,9 +1,10 @@
 //! The BVH against brute force: same closest hit (bit-equal t; the same primitive except for
 //! exact ties) and the same occlusion answer, on random and degenerate scenes, at any scale,
-//! with every build quality, and for moving primitives.
+//! with every build quality, and for moving primitives. The wide layout's kernels agree with
+//! each other bit for bit on every ray of these tests (`isa_agree`).
 
 use glam::Vec3;
-use strahl_bvh::{Accelerator, BRUTE_FORCE_MAX_PRIMITIVES, Bvh, Layout, Quality};
+use strahl_bvh::{Accelerator, BRUTE_FORCE_MAX_PRIMITIVES, Bvh, Isa, Layout, Quality};
 use strahl_geometry::{
     Disk, Hit, Intersect, Primitive, PrimitiveList, Quad, Ray, Sphere, TraversalStats, Triangle,
 };
@@ -93,13 +94,52 @@ fn same(a: Option<Hit>, b: Option<Hit>, prims: &[Primitive], r: &Ray) -> bool {
     }
 }
 
+/// The wide layout's SIMD and scalar kernels give bit-identical hits (t, uv, primitive),
+/// occlusion answers and counters on `rays`. On a CPU without AVX2 only the scalar kernels
+/// exist, and this checks nothing beyond them.
+fn isa_agree(bvh: &Bvh, rays: &[Ray], what: &str) {
+    let scalar = bvh.clone().with_isa(Isa::Scalar);
+    let simd = bvh.clone().with_isa(Isa::detect());
+    assert_eq!(scalar.isa(), Isa::Scalar);
+    let bits = |h: Option<Hit>| {
+        h.map(|h| {
+            (
+                h.t.to_bits(),
+                h.uv.x.to_bits(),
+                h.uv.y.to_bits(),
+                h.primitive,
+            )
+        })
+    };
+    let (mut a, mut b) = (TraversalStats::default(), TraversalStats::default());
+    for r in rays {
+        let (x, y) = (
+            scalar.intersect_counted(r, &mut a),
+            simd.intersect_counted(r, &mut b),
+        );
+        assert_eq!(bits(x), bits(y), "{what} {:?} vs Scalar: {r:?}", simd.isa());
+        let (x, y) = (
+            scalar.occluded_counted(r, &mut a),
+            simd.occluded_counted(r, &mut b),
+        );
+        assert_eq!(x, y, "{what} {:?} vs Scalar: {r:?}", simd.isa());
+    }
+    assert_eq!(a, b, "{what}: the same traversal, node for node");
+}
+
 fn check(prims: &[Primitive], rays: &[Ray], what: &str) {
     let list = PrimitiveList::new(prims.to_vec());
-    for (quality, layout) in Quality::ALL
-        .into_iter()
-        .flat_map(|q| [(q, Layout::Wide), (q, Layout::Binary)])
-    {
+    for (quality, layout) in Quality::ALL.into_iter().flat_map(|q| {
+        [
+            (q, Layout::Wide),
+            (q, Layout::Compressed),
+            (q, Layout::Binary),
+        ]
+    }) {
         let bvh = Bvh::with_layout(prims, quality, layout);
+        if layout == Layout::Wide {
+            isa_agree(&bvh, rays, &format!("{what} {quality:?}"));
+        }
         for r in rays {
             let (want, got) = (list.intersect(r), bvh.intersect(r));
             assert!(
@@ -234,12 +274,13 @@ fn rays_in_box_face_planes_are_not_lost() {
         );
     }
     let list = PrimitiveList::new(prims.clone());
-    for layout in [Layout::Wide, Layout::Binary] {
+    for layout in [Layout::Wide, Layout::Compressed, Layout::Binary] {
         let bvh = Bvh::with_layout(&prims, Quality::default(), layout);
         for z in [0.0, 0.25, 0.5, 1.0] {
             let r = Ray::new(Vec3::new(-1.0, 0.0, z), Vec3::X);
             assert!(list.intersect(&r).is_some());
             assert_eq!(list.intersect(&r), bvh.intersect(&r), "{layout:?} {r:?}");
+            isa_agree(&bvh, &[r], "face planes");
         }
     }
 }
@@ -291,7 +332,46 @@ fn moving_primitives_are_hit_where_they_are_at_the_ray_time() {
         let (want, got) = (list.intersect(&r), bvh.intersect(&r));
         assert!(same(want, got, &placed, &r), "{r:?}: {want:?} vs {got:?}");
         assert_eq!(list.occluded(&r), bvh.occluded(&r));
+        isa_agree(&bvh, &[r], "moving");
     }
+}
+
+/// Rays exactly through the shared vertices and edges of a closed grid of triangles (where
+/// an edge function is exactly zero and the test falls back to f64) are never lost, agree
+/// with brute force, and the kernels agree bit for bit.
+#[test]
+fn rays_through_shared_edges_and_vertices() {
+    let n = 24;
+    let p = |i: u32, j: u32| Vec3::new(i as f32 / 8.0, j as f32 / 8.0, 0.0);
+    let mut prims: Vec<Primitive> = Vec::new();
+    for i in 0..n {
+        for j in 0..n {
+            prims.push(Triangle::new(p(i, j), p(i + 1, j), p(i + 1, j + 1)).into());
+            prims.push(Triangle::new(p(i, j), p(i + 1, j + 1), p(i, j + 1)).into());
+        }
+    }
+    let list = PrimitiveList::new(prims.clone());
+    let bvh = Bvh::new(&prims);
+    let mut rays = Vec::new();
+    for i in 1..n {
+        for j in 1..n {
+            // Through a vertex, the middle of an axis-aligned edge and of a diagonal, from
+            // straight above and at a slant; with −0.0 in the direction now and then.
+            for (dx, dy) in [(0.0, 0.0), (0.5, 0.0), (0.0, 0.5), (0.5, 0.5)] {
+                let target = p(i, j) + Vec3::new(dx, dy, 0.0) / 8.0;
+                for d in [Vec3::new(-0.0, 0.0, -1.0), Vec3::new(0.25, -0.125, -1.0)] {
+                    rays.push(Ray::new(target - 2.0 * d, d));
+                }
+            }
+        }
+    }
+    for r in &rays {
+        let hit = bvh.intersect(r);
+        assert!(hit.is_some(), "lost: {r:?}");
+        assert!(same(list.intersect(r), hit, &prims, r), "{r:?}");
+        assert!(bvh.occluded(r));
+    }
+    isa_agree(&bvh, &rays, "grid");
 }
 
 #[test]

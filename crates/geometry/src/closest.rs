@@ -64,6 +64,13 @@ impl ClosestHit {
         self.ray.t_max
     }
 
+    /// The ray prepared for triangle tests, with the current interval.
+    #[inline]
+    #[must_use]
+    pub fn prepared(&self) -> &WatertightRay {
+        &self.tri
+    }
+
     /// The number of primitive tests made so far.
     #[inline]
     #[must_use]
@@ -102,6 +109,28 @@ impl ClosestHit {
             other => other.intersect_t(&moved).map(deferred),
         };
         self.record(found, primitive, index, offset)
+    }
+
+    /// Counts `n` primitive tests made by the caller's own leaf test.
+    #[inline]
+    pub fn count_tests(&mut self, n: u64) {
+        self.tests += n;
+    }
+
+    /// Records the hit of a triangle that the caller tested itself with the arithmetic of
+    /// [`WatertightRay::intersect`] (a SIMD leaf test of several triangles at once, say), as
+    /// [`ClosestHit::test`] would have. The hit's `t` must lie in the current interval
+    /// `(t_min, t_max())`; `index` is the triangle's number in the caller's numbering.
+    #[inline]
+    pub fn record_triangle(&mut self, hit: Hit, index: u32) {
+        debug_assert!(hit.t > self.ray.t_min && hit.t < self.ray.t_max);
+        self.ray.t_max = hit.t;
+        self.tri = self.tri.with_t_max(hit.t);
+        self.best = Some(Best {
+            hit: hit.with_primitive(index),
+            deferred: None,
+            shift: Vec3::ZERO,
+        });
     }
 
     #[inline]

@@ -50,6 +50,10 @@ pub struct WatertightRay {
     shear: Mat3A,
     t_min: f32,
     t_max: f32,
+    /// `[k_x, k_y, k_z]`.
+    axes: [u8; 3],
+    /// `(S_x, S_y, S_z)`.
+    coefficients: Vec3,
 }
 
 impl WatertightRay {
@@ -73,7 +77,26 @@ impl WatertightRay {
             shear: rows.transpose(),
             t_min: ray.t_min,
             t_max: ray.t_max,
+            axes: [kx as u8, ky as u8, kz as u8],
+            coefficients: Vec3::new(sx, sy, sz),
         }
+    }
+
+    /// The permutation `[k_x, k_y, k_z]`: `k_z` is the dominant axis of the direction.
+    #[inline]
+    #[must_use]
+    pub fn axes(&self) -> [usize; 3] {
+        self.axes.map(usize::from)
+    }
+
+    /// The shear coefficients `(S_x, S_y, S_z)`, for callers that evaluate the same test on
+    /// several triangles at once (SIMD): with them, `A′_x = A[k_x] − S_x A[k_z]`,
+    /// `A′_y = A[k_y] − S_y A[k_z]` and `A′_z = S_z A[k_z]` round exactly as this type's test
+    /// does (up to the sign of a zero).
+    #[inline]
+    #[must_use]
+    pub fn coefficients(&self) -> Vec3 {
+        self.coefficients
     }
 
     /// The same prepared ray with another interval end, e.g. the closest hit found so far.

@@ -1,0 +1,492 @@
+//! strahl's 8-wide node layout, its conversion from obvhs's binary tree, the scalar kernels and
+//! the traversal loop that the scalar and SIMD kernels share (the design is in `crate::bvh`).
+
+use obvhs::bvh2::Bvh2;
+use strahl_geometry::{Primitive, Ray, WatertightRay, gamma};
+
+/// Children per node.
+pub(crate) const WIDTH: usize = 8;
+/// Triangles per leaf block.
+pub(crate) const LANES: usize = 4;
+
+/// A child code with this bit is a leaf: its low bits index its first block.
+const LEAF: u32 = 1 << 31;
+/// Bits 27..31 of a leaf's code hold its number of blocks minus one.
+const BLOCKS_SHIFT: u32 = 27;
+const INDEX: u32 = (1 << BLOCKS_SHIFT) - 1;
+/// The initial capacity of a thread's traversal stack.
+const STACK: usize = 32;
+
+/// Eight child boxes in structure-of-arrays form, and the children's codes.
+#[derive(Clone, Debug)]
+#[repr(C, align(64))]
+pub(crate) struct Node {
+    /// Per axis and lane: `[min, max]`. Unused lanes hold an empty box (min +∞, max −∞)
+    /// that no ray enters.
+    pub(crate) planes: [[[f32; WIDTH]; 2]; 3],
+    /// Inner child: its node index; leaf: [`LEAF`], the block count and the first block.
+    pub(crate) child: [u32; WIDTH],
+}
+
+impl Node {
+    const EMPTY: Self = Self {
+        planes: [[[f32::INFINITY; WIDTH], [f32::NEG_INFINITY; WIDTH]]; 3],
+        child: [u32::MAX; WIDTH],
+    };
+}
+
+/// Up to four primitives of a leaf, consecutive in leaf order; their triangles' vertices in
+/// structure-of-arrays form.
+#[derive(Clone, Debug)]
+#[repr(C, align(64))]
+pub(crate) struct Block {
+    /// Per lane: `[v0.x, v0.y, v0.z, v1.x, …, v2.z]`; NaN in lanes without a triangle.
+    pub(crate) v: [[f32; LANES]; 9],
+    /// The first primitive's leaf-order index.
+    pub(crate) first: u32,
+    /// The number of primitives, 1 to [`LANES`].
+    pub(crate) count: u32,
+    /// Whether all are static triangles, so that the lane-parallel test applies.
+    pub(crate) triangles: bool,
+}
+
+/// The wide tree: node 0 is the root; empty when the tree holds no primitive.
+#[derive(Clone, Debug, Default)]
+pub(crate) struct Wide {
+    pub(crate) nodes: Vec<Node>,
+    pub(crate) blocks: Vec<Block>,
+}
+
+impl Wide {
+    /// Converts `bvh2` (leaves of at most 64 primitives) into 8-wide nodes: each node takes
+    /// the binary nodes below it, opening the one of largest surface area until it has eight
+    /// children. `primitives` are in leaf order; nothing is tested lane-parallel if `moving`.
+    ///
+    /// # Panics
+    /// If a leaf holds more than 64 primitives or there are more than 2²⁷ blocks.
+    pub(crate) fn new(bvh2: &Bvh2, primitives: &[Primitive], moving: bool) -> Self {
+        let mut wide = Self::default();
+        if bvh2.nodes.is_empty() {
+            return wide;
+        }
+        let area = |n: usize| {
+            let e = bvh2.nodes[n].aabb().diagonal();
+            e.x * e.y + e.y * e.z + e.z * e.x
+        };
+        wide.nodes.push(Node::EMPTY);
+        let mut todo = vec![(0usize, 0usize)];
+        while let Some((src, dst)) = todo.pop() {
+            let root = &bvh2.nodes[src];
+            let mut lanes = [0usize; WIDTH];
+            let mut len = 1;
+            lanes[0] = src;
+            if !root.is_leaf() {
+                lanes[..2]
+                    .copy_from_slice(&[root.first_index as usize, root.first_index as usize + 1]);
+                len = 2;
+                while len < WIDTH {
+                    let open = (0..len)
+                        .filter(|&i| !bvh2.nodes[lanes[i]].is_leaf())
+                        .max_by(|&i, &j| area(lanes[i]).total_cmp(&area(lanes[j])));
+                    let Some(i) = open else { break };
+                    let first = bvh2.nodes[lanes[i]].first_index as usize;
+                    lanes[i] = first;
+                    lanes[len] = first + 1;
+                    len += 1;
+                }
+            }
+            let mut node = Node::EMPTY;
+            for (lane, &n) in lanes[..len].iter().enumerate() {
+                let b = bvh2.nodes[n].aabb();
+                for a in 0..3 {
+                    node.planes[a][0][lane] = b.min[a];
+                    node.planes[a][1][lane] = b.max[a];
+                }
+                let src = &bvh2.nodes[n];
+                node.child[lane] = if src.is_leaf() {
+                    wide.leaf(src.first_index, src.prim_count, primitives, moving)
+                } else {
+                    wide.nodes.push(Node::EMPTY);
+                    todo.push((n, wide.nodes.len() - 1));
+                    (wide.nodes.len() - 1) as u32
+                };
+            }
+            wide.nodes[dst] = node;
+        }
+        wide
+    }
+
+    /// The blocks of one leaf; returns its child code.
+    fn leaf(&mut self, first: u32, count: u32, primitives: &[Primitive], moving: bool) -> u32 {
+        let start = self.blocks.len();
+        for at in (first..first + count).step_by(LANES) {
+            let n = (first + count - at).min(LANES as u32);
+            let mut block = Block {
+                v: [[f32::NAN; LANES]; 9],
+                first: at,
+                count: n,
+                triangles: !moving,
+            };
+            for lane in 0..n as usize {
+                match &primitives[at as usize + lane] {
+                    Primitive::Triangle(t) => {
+                        for (k, v) in [t.v0, t.v1, t.v2].into_iter().enumerate() {
+                            for a in 0..3 {
+                                block.v[3 * k + a][lane] = v[a];
+                            }
+                        }
+                    }
+                    _ => block.triangles = false,
+                }
+            }
+            self.blocks.push(block);
+        }
+        let blocks = (self.blocks.len() - start) as u32;
+        assert!(blocks <= 16, "a leaf of {count} primitives (at most 64)");
+        assert!(start <= INDEX as usize, "more than 2²⁷ leaf blocks");
+        LEAF | ((blocks - 1) << BLOCKS_SHIFT) | start as u32
+    }
+}
+
+/// A ray prepared for the node test: `t = (plane − o) / d` per axis as `(plane − o) · (1/d)`,
+/// the near plane chosen by the sign bit of `d` (so −0.0 agrees with its reciprocal −∞).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct NodeRay {
+    pub(crate) origin: [f32; 3],
+    pub(crate) inv: [f32; 3],
+    /// Per axis, which plane of [`Node::planes`] is entered (0: min, 1: max); the other is
+    /// left.
+    pub(crate) near: [usize; 3],
+    pub(crate) t_min: f32,
+    /// `1 + 2γ₃`: exit distances are widened by it (pbrt-v4), so the test is conservative.
+    pub(crate) widen: f32,
+}
+
+impl NodeRay {
+    #[inline(always)]
+    pub(crate) fn new(ray: &Ray) -> Self {
+        let mut r = Self {
+            origin: ray.origin.to_array(),
+            inv: [0.0; 3],
+            near: [0; 3],
+            t_min: ray.t_min,
+            widen: 1.0 + 2.0 * gamma(3),
+        };
+        for a in 0..3 {
+            r.inv[a] = 1.0 / ray.direction[a];
+            r.near[a] = usize::from(ray.direction[a].is_sign_negative());
+        }
+        r
+    }
+}
+
+/// A ray prepared for the watertight test, from its `WatertightRay`: `k = [k_x, k_y, k_z]`
+/// and `s = [S_x, S_y, S_z]`.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct LeafRay {
+    pub(crate) origin: [f32; 3],
+    pub(crate) k: [usize; 3],
+    pub(crate) s: [f32; 3],
+    pub(crate) t_min: f32,
+}
+
+impl LeafRay {
+    #[inline(always)]
+    pub(crate) fn new(ray: &Ray, prepared: &WatertightRay) -> Self {
+        Self {
+            origin: ray.origin.to_array(),
+            k: prepared.axes(),
+            s: prepared.coefficients().to_array(),
+            t_min: ray.t_min,
+        }
+    }
+}
+
+/// What a block test leaves for the in-order commit of its candidates.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct LaneHits {
+    pub(crate) t: [f32; LANES],
+    /// `T · sign(det)` and `|det|`, for the exact interval test `T·sign < t_max·|det|`.
+    pub(crate) t_signed: [f32; LANES],
+    pub(crate) det_abs: [f32; LANES],
+    /// The barycentrics `(V, W) / det`.
+    pub(crate) b1: [f32; LANES],
+    pub(crate) b2: [f32; LANES],
+}
+
+/// The node and leaf tests. Every implementation gives bit-identical results (tested).
+pub(crate) trait Kernel: Copy {
+    /// The mask of lanes whose box the ray enters within `(t_min, t_max)`, and the entry
+    /// distances in `dist`.
+    fn node(self, node: &Node, ray: &NodeRay, t_max: f32, dist: &mut [f32; WIDTH]) -> u32;
+    /// The mask of the block's triangles hit within `(t_min, t_max)`, their data in `out`.
+    fn block(self, block: &Block, ray: &LeafRay, t_max: f32, out: &mut LaneHits) -> u32;
+    /// Asks for the memory of a child soon to be visited (no effect on results).
+    #[inline(always)]
+    fn prefetch(self, _wide: &Wide, _code: u32) {}
+}
+
+/// `maxps`/`minps` of SSE and AVX: the second operand unless the first is greater (less), so
+/// a NaN distance (a ray in a slab's plane, 0 · ∞) never tightens the interval.
+#[inline(always)]
+fn max_ps(a: f32, b: f32) -> f32 {
+    if a > b { a } else { b }
+}
+
+#[inline(always)]
+fn min_ps(a: f32, b: f32) -> f32 {
+    if a < b { a } else { b }
+}
+
+/// The edge functions in f64, for a lane where one rounded to exactly zero (Woop et al.).
+#[inline]
+pub(crate) fn edges_f64(p: [f32; 6]) -> [f32; 3] {
+    let [ax, ay, bx, by, cx, cy] = p.map(f64::from);
+    [
+        (cx * by - cy * bx) as f32,
+        (ax * cy - ay * cx) as f32,
+        (bx * ay - by * ax) as f32,
+    ]
+}
+
+/// The kernels in plain Rust, lane by lane: the reference the SIMD kernels are tested against,
+/// and what CPUs without them run (the compiler vectorises the node test for the baseline).
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Scalar;
+
+impl Kernel for Scalar {
+    #[inline(always)]
+    fn node(self, node: &Node, r: &NodeRay, t_max: f32, dist: &mut [f32; WIDTH]) -> u32 {
+        let mut mask = 0;
+        #[allow(clippy::needless_range_loop)] // `lane` indexes the planes too
+        for lane in 0..WIDTH {
+            let mut near = r.t_min;
+            let mut far = t_max;
+            for a in 0..3 {
+                let side = r.near[a] & 1;
+                let tn = (node.planes[a][side][lane] - r.origin[a]) * r.inv[a];
+                let tf = (node.planes[a][side ^ 1][lane] - r.origin[a]) * r.inv[a] * r.widen;
+                near = max_ps(tn, near);
+                far = min_ps(tf, far);
+            }
+            dist[lane] = near;
+            mask |= u32::from(near <= far) << lane;
+        }
+        mask
+    }
+
+    #[inline(always)]
+    fn block(self, b: &Block, r: &LeafRay, t_max: f32, out: &mut LaneHits) -> u32 {
+        let [kx, ky, kz] = r.k;
+        let [sx, sy, sz] = r.s;
+        let mut mask = 0;
+        for i in 0..b.count as usize {
+            let rel = |v: usize, k: usize| b.v[3 * v + k][i] - r.origin[k];
+            let (az, bz, cz) = (rel(0, kz), rel(1, kz), rel(2, kz));
+            let (ax, ay) = (rel(0, kx) - sx * az, rel(0, ky) - sy * az);
+            let (bx, by) = (rel(1, kx) - sx * bz, rel(1, ky) - sy * bz);
+            let (cx, cy) = (rel(2, kx) - sx * cz, rel(2, ky) - sy * cz);
+            let (az, bz, cz) = (sz * az, sz * bz, sz * cz);
+            let mut u = cx * by - cy * bx;
+            let mut v = ax * cy - ay * cx;
+            let mut w = bx * ay - by * ax;
+            if u == 0.0 || v == 0.0 || w == 0.0 {
+                [u, v, w] = edges_f64([ax, ay, bx, by, cx, cy]);
+            }
+            let outside = (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0);
+            let det = u + v + w;
+            let det_abs = det.abs();
+            let t_scaled = u * az + v * bz + w * cz;
+            let t_signed = t_scaled * det.signum();
+            let inv_det = 1.0 / det;
+            let t = t_scaled * inv_det;
+            let hit = !outside
+                && det != 0.0
+                && det_abs < f32::INFINITY
+                && t_signed > r.t_min * det_abs
+                && t_signed < t_max * det_abs
+                && t > r.t_min
+                && t < t_max;
+            out.t[i] = t;
+            out.t_signed[i] = t_signed;
+            out.det_abs[i] = det_abs;
+            out.b1[i] = v * inv_det;
+            out.b2[i] = w * inv_det;
+            mask |= u32::from(hit) << i;
+        }
+        mask
+    }
+}
+
+/// What a traversal does at the leaves.
+pub(crate) trait Leaves {
+    /// Whether the nearest hit is wanted, so children are visited front to back; an
+    /// occlusion query takes them in lane order and stops at the first blocker.
+    const ORDERED: bool;
+    /// The current end of the ray's interval.
+    fn t_max(&self) -> f32;
+    /// Tests a block; `false` stops the traversal.
+    fn block<K: Kernel>(&mut self, kernel: K, block: &Block) -> bool;
+}
+
+struct Stack {
+    small: [(u32, f32); STACK],
+    len: usize,
+    spill: Vec<(u32, f32)>,
+}
+
+impl Stack {
+    #[inline(always)]
+    fn push(&mut self, code: u32, t: f32) {
+        if self.len < STACK {
+            self.small[self.len] = (code, t);
+        } else {
+            self.spill.push((code, t));
+        }
+        self.len += 1;
+    }
+
+    #[inline(always)]
+    fn pop(&mut self) -> Option<(u32, f32)> {
+        if self.len == 0 {
+            return None;
+        }
+        self.len -= 1;
+        if self.len < STACK {
+            Some(self.small[self.len])
+        } else {
+            self.spill.pop()
+        }
+    }
+}
+
+/// Front-to-back traversal of `wide` with `kernel`: of the children a ray enters, the nearest
+/// is visited next and the others are pushed farthest first; popped entries beyond the
+/// current `t_max` are skipped. Returns the number of nodes visited.
+#[inline(always)]
+pub(crate) fn traverse<K: Kernel, L: Leaves>(
+    kernel: K,
+    wide: &Wide,
+    ray: &Ray,
+    leaves: &mut L,
+) -> u64 {
+    if wide.nodes.is_empty() {
+        return 0;
+    }
+    let mut stack = Stack {
+        small: [(0, 0.0); STACK],
+        len: 0,
+        spill: Vec::new(),
+    };
+    run(kernel, wide, ray, leaves, &mut stack)
+}
+
+#[inline(always)]
+fn run<K: Kernel, L: Leaves>(
+    kernel: K,
+    wide: &Wide,
+    ray: &Ray,
+    leaves: &mut L,
+    stack: &mut Stack,
+) -> u64 {
+    let r = NodeRay::new(ray);
+    let mut visits = 0;
+    let mut dist = [0.0f32; WIDTH];
+    let mut code = 0u32;
+    'outer: loop {
+        'descend: {
+            if code & LEAF != 0 {
+                let first = (code & INDEX) as usize;
+                let n = ((code & !LEAF) >> BLOCKS_SHIFT) as usize + 1;
+                for block in &wide.blocks[first..first + n] {
+                    if !leaves.block(kernel, block) {
+                        return visits;
+                    }
+                }
+                break 'descend;
+            }
+            let node = &wide.nodes[code as usize];
+            visits += 1;
+            let mut mask = kernel.node(node, &r, leaves.t_max(), &mut dist);
+            if mask == 0 {
+                break 'descend;
+            }
+            let i = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            if mask == 0 {
+                code = node.child[i];
+                continue 'outer;
+            }
+            if !L::ORDERED {
+                kernel.prefetch(wide, node.child[i]);
+                while mask != 0 {
+                    let k = mask.trailing_zeros() as usize;
+                    mask &= mask - 1;
+                    kernel.prefetch(wide, node.child[k]);
+                    stack.push(node.child[k], dist[k]);
+                }
+                code = node.child[i];
+                continue 'outer;
+            }
+            let j = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            if mask == 0 {
+                let (near, far) = if dist[j] < dist[i] { (j, i) } else { (i, j) };
+                kernel.prefetch(wide, node.child[far]);
+                stack.push(node.child[far], dist[far]);
+                code = node.child[near];
+                continue 'outer;
+            }
+            // Three or more: sorted farthest first (insertion sort, stable in lane order).
+            let mut hits = [(0u32, 0.0f32); WIDTH];
+            hits[0] = (node.child[i], dist[i]);
+            hits[1] = (node.child[j], dist[j]);
+            let mut n = 2;
+            while mask != 0 {
+                let k = mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                hits[n] = (node.child[k], dist[k]);
+                n += 1;
+            }
+            for a in 1..n {
+                let mut b = a;
+                while b > 0 && hits[b - 1].1 < hits[b].1 {
+                    hits.swap(b - 1, b);
+                    b -= 1;
+                }
+            }
+            for &(c, t) in &hits[..n - 1] {
+                kernel.prefetch(wide, c);
+                stack.push(c, t);
+            }
+            code = hits[n - 1].0;
+            continue 'outer;
+        }
+        loop {
+            match stack.pop() {
+                None => return visits,
+                Some((c, t)) if t <= leaves.t_max() => {
+                    code = c;
+                    break;
+                }
+                Some(_) => {}
+            }
+        }
+    }
+}
+
+impl Wide {
+    /// The node or the first block a child code names.
+    #[inline(always)]
+    pub(crate) fn child(&self, code: u32) -> Result<&Node, &Block> {
+        if code & LEAF == 0 {
+            Ok(&self.nodes[code as usize])
+        } else {
+            Err(&self.blocks[(code & INDEX) as usize])
+        }
+    }
+}
+
+#[cfg(test)]
+#[path = "wide_tests.rs"]
+mod tests;
