@@ -272,8 +272,9 @@ fn trace_section(report: &mut Report, quick: bool) {
                     stats.node_visits as f64 / n,
                     "",
                     &format!(
-                        "{:.2} primitive tests per ray",
-                        stats.primitive_tests as f64 / n
+                        "{:.2} primitive tests per ray, {} nodes",
+                        stats.primitive_tests as f64 / n,
+                        bvh.node_count()
                     ),
                 );
             }

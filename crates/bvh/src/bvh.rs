@@ -299,7 +299,7 @@ impl Bvh {
         let order = |k: &u32| keep[*k as usize];
         let primitives_laid: Vec<Primitive> =
             indices.iter().map(|k| primitives[order(k)]).collect();
-        let ids = indices.iter().map(|k| order(k) as u32).collect();
+        let ids: Vec<u32> = indices.iter().map(|k| order(k) as u32).collect();
         let motion = if moving {
             indices.iter().map(|k| motion[order(k)]).collect()
         } else {
@@ -307,7 +307,7 @@ impl Bvh {
         };
         let tree = match tree {
             Tree::Binary(t) if layout == Layout::Wide => {
-                Tree::Wide(Wide::new(&t, &primitives_laid, moving))
+                Tree::Wide(Wide::new(&t, &primitives_laid, &ids, moving))
             }
             other => other,
         };
@@ -662,7 +662,7 @@ impl Visit for Closest {
                     primitive: 0,
                     uv,
                 };
-                self.hit.record_triangle(hit, bvh.ids[first + i]);
+                self.hit.record_triangle(hit, b.id[i]);
             }
         }
         true

@@ -126,14 +126,13 @@ mod x86 {
     pub(super) fn node(node: &Node, r: &NodeRay, t_max: f32, dist: &mut [f32; WIDTH]) -> u32 {
         let mut near = _mm256_set1_ps(r.t_min);
         let mut far = _mm256_set1_ps(t_max);
-        let widen = _mm256_set1_ps(r.widen);
         for a in 0..3 {
             let o = _mm256_set1_ps(r.origin[a]);
             let inv = _mm256_set1_ps(r.inv[a]);
+            let inv_far = _mm256_set1_ps(r.inv_far[a]);
             let side = r.near[a] & 1;
             let tn = _mm256_mul_ps(_mm256_sub_ps(load8(&node.planes[a][side]), o), inv);
-            let tf = _mm256_sub_ps(load8(&node.planes[a][side ^ 1]), o);
-            let tf = _mm256_mul_ps(_mm256_mul_ps(tf, inv), widen);
+            let tf = _mm256_mul_ps(_mm256_sub_ps(load8(&node.planes[a][side ^ 1]), o), inv_far);
             near = _mm256_max_ps(tn, near);
             far = _mm256_min_ps(tf, far);
         }

@@ -42,6 +42,8 @@ impl Node {
 pub(crate) struct Block {
     /// Per lane: `[v0.x, v0.y, v0.z, v1.x, …, v2.z]`; NaN in lanes without a triangle.
     pub(crate) v: [[f32; LANES]; 9],
+    /// The caller's index of each primitive.
+    pub(crate) id: [u32; LANES],
     /// The first primitive's leaf-order index.
     pub(crate) first: u32,
     /// The number of primitives, 1 to [`LANES`].
@@ -55,7 +57,14 @@ pub(crate) struct Block {
 pub(crate) struct Wide {
     pub(crate) nodes: Vec<Node>,
     pub(crate) blocks: Vec<Block>,
+    /// Whether the traversal prefetches children: only for trees larger than a core's
+    /// cache ([`PREFETCH_BYTES`]), where it overlaps their misses; a tree in cache is slowed
+    /// by the extra instructions.
+    pub(crate) prefetch: bool,
 }
+
+/// Trees above this size (a typical L2 cache) are traversed with prefetching.
+const PREFETCH_BYTES: usize = 1 << 20;
 
 impl Wide {
     /// Converts `bvh2` (leaves of at most 64 primitives) into 8-wide nodes: each node takes
@@ -64,7 +73,7 @@ impl Wide {
     ///
     /// # Panics
     /// If a leaf holds more than 64 primitives or there are more than 2²⁷ blocks.
-    pub(crate) fn new(bvh2: &Bvh2, primitives: &[Primitive], moving: bool) -> Self {
+    pub(crate) fn new(bvh2: &Bvh2, primitives: &[Primitive], ids: &[u32], moving: bool) -> Self {
         let mut wide = Self::default();
         if bvh2.nodes.is_empty() {
             return wide;
@@ -73,6 +82,25 @@ impl Wide {
             let e = bvh2.nodes[n].aabb().diagonal();
             e.x * e.y + e.y * e.z + e.z * e.x
         };
+        // Leaves below each binary node, children before parents (reinsertion leaves no
+        // order of indices to rely on).
+        let mut below = vec![1u32; bvh2.nodes.len()];
+        let mut order = Vec::with_capacity(bvh2.nodes.len());
+        let mut todo = vec![0usize];
+        while let Some(n) = todo.pop() {
+            order.push(n);
+            let node = &bvh2.nodes[n];
+            if !node.is_leaf() {
+                todo.extend([node.first_index as usize, node.first_index as usize + 1]);
+            }
+        }
+        for &n in order.iter().rev() {
+            let node = &bvh2.nodes[n];
+            if !node.is_leaf() {
+                let c = node.first_index as usize;
+                below[n] = below[c] + below[c + 1];
+            }
+        }
         wide.nodes.push(Node::EMPTY);
         let mut todo = vec![(0usize, 0usize)];
         while let Some((src, dst)) = todo.pop() {
@@ -85,9 +113,16 @@ impl Wide {
                     .copy_from_slice(&[root.first_index as usize, root.first_index as usize + 1]);
                 len = 2;
                 while len < WIDTH {
-                    let open = (0..len)
-                        .filter(|&i| !bvh2.nodes[lanes[i]].is_leaf())
+                    // A subtree whose leaves all fit into the free lanes is opened first (it
+                    // would otherwise become a node of few children); else the largest box.
+                    let inner = (0..len).filter(|&i| !bvh2.nodes[lanes[i]].is_leaf());
+                    let fits = inner
+                        .clone()
+                        .filter(|&i| below[lanes[i]] as usize <= WIDTH - len + 1)
                         .max_by(|&i, &j| area(lanes[i]).total_cmp(&area(lanes[j])));
+                    let open = fits.or_else(|| {
+                        inner.max_by(|&i, &j| area(lanes[i]).total_cmp(&area(lanes[j])))
+                    });
                     let Some(i) = open else { break };
                     let first = bvh2.nodes[lanes[i]].first_index as usize;
                     lanes[i] = first;
@@ -104,7 +139,7 @@ impl Wide {
                 }
                 let src = &bvh2.nodes[n];
                 node.child[lane] = if src.is_leaf() {
-                    wide.leaf(src.first_index, src.prim_count, primitives, moving)
+                    wide.leaf(src.first_index, src.prim_count, primitives, ids, moving)
                 } else {
                     wide.nodes.push(Node::EMPTY);
                     todo.push((n, wide.nodes.len() - 1));
@@ -113,21 +148,33 @@ impl Wide {
             }
             wide.nodes[dst] = node;
         }
+        let bytes =
+            std::mem::size_of_val(&wide.nodes[..]) + std::mem::size_of_val(&wide.blocks[..]);
+        wide.prefetch = bytes > PREFETCH_BYTES;
         wide
     }
 
     /// The blocks of one leaf; returns its child code.
-    fn leaf(&mut self, first: u32, count: u32, primitives: &[Primitive], moving: bool) -> u32 {
+    fn leaf(
+        &mut self,
+        first: u32,
+        count: u32,
+        primitives: &[Primitive],
+        ids: &[u32],
+        moving: bool,
+    ) -> u32 {
         let start = self.blocks.len();
         for at in (first..first + count).step_by(LANES) {
             let n = (first + count - at).min(LANES as u32);
             let mut block = Block {
                 v: [[f32::NAN; LANES]; 9],
+                id: [u32::MAX; LANES],
                 first: at,
                 count: n,
                 triangles: !moving,
             };
             for lane in 0..n as usize {
+                block.id[lane] = ids[at as usize + lane];
                 match &primitives[at as usize + lane] {
                     Primitive::Triangle(t) => {
                         for (k, v) in [t.v0, t.v1, t.v2].into_iter().enumerate() {
@@ -150,16 +197,22 @@ impl Wide {
 
 /// A ray prepared for the node test: `t = (plane − o) / d` per axis as `(plane − o) · (1/d)`,
 /// the near plane chosen by the sign bit of `d` (so −0.0 agrees with its reciprocal −∞).
+///
+/// Exit distances use the reciprocal widened once per ray, `(1/d)(1 + 2γ₄)` (Ize 2013,
+/// "Robust BVH Ray Traversal": one multiplication per plane). With unit roundoff ε, an
+/// entry distance is at most `(1 + ε)³` times its exact value and an exit distance at least
+/// `(1 − ε)⁴(1 + 2γ₄)` ≥ `(1 + ε)³` times its own, so a ray that meets a box is never found
+/// to miss it.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct NodeRay {
     pub(crate) origin: [f32; 3],
     pub(crate) inv: [f32; 3],
+    /// `inv · (1 + 2γ₄)`, for the exit distances.
+    pub(crate) inv_far: [f32; 3],
     /// Per axis, which plane of [`Node::planes`] is entered (0: min, 1: max); the other is
     /// left.
     pub(crate) near: [usize; 3],
     pub(crate) t_min: f32,
-    /// `1 + 2γ₃`: exit distances are widened by it (pbrt-v4), so the test is conservative.
-    pub(crate) widen: f32,
 }
 
 impl NodeRay {
@@ -168,12 +221,15 @@ impl NodeRay {
         let mut r = Self {
             origin: ray.origin.to_array(),
             inv: [0.0; 3],
+            inv_far: [0.0; 3],
             near: [0; 3],
             t_min: ray.t_min,
-            widen: 1.0 + 2.0 * gamma(3),
         };
+        // One vector division (per lane exactly `1.0 / d[a]`).
+        let inv = glam::Vec3A::ONE / glam::Vec3A::from(ray.direction);
+        r.inv = inv.to_array();
+        r.inv_far = (inv * (1.0 + 2.0 * gamma(4))).to_array();
         for a in 0..3 {
-            r.inv[a] = 1.0 / ray.direction[a];
             r.near[a] = usize::from(ray.direction[a].is_sign_negative());
         }
         r
@@ -265,7 +321,7 @@ impl Kernel for Scalar {
             for a in 0..3 {
                 let side = r.near[a] & 1;
                 let tn = (node.planes[a][side][lane] - r.origin[a]) * r.inv[a];
-                let tf = (node.planes[a][side ^ 1][lane] - r.origin[a]) * r.inv[a] * r.widen;
+                let tf = (node.planes[a][side ^ 1][lane] - r.origin[a]) * r.inv_far[a];
                 near = max_ps(tn, near);
                 far = min_ps(tf, far);
             }
@@ -411,6 +467,12 @@ fn run<K: Kernel, L: Leaves>(
             if mask == 0 {
                 break 'descend;
             }
+            // All children to visit are fetched at once, their cache misses overlapping.
+            let mut fetch = if wide.prefetch && L::ORDERED { mask } else { 0 };
+            while fetch != 0 {
+                kernel.prefetch(wide, node.child[fetch.trailing_zeros() as usize]);
+                fetch &= fetch - 1;
+            }
             let i = mask.trailing_zeros() as usize;
             mask &= mask - 1;
             if mask == 0 {
@@ -418,11 +480,9 @@ fn run<K: Kernel, L: Leaves>(
                 continue 'outer;
             }
             if !L::ORDERED {
-                kernel.prefetch(wide, node.child[i]);
                 while mask != 0 {
                     let k = mask.trailing_zeros() as usize;
                     mask &= mask - 1;
-                    kernel.prefetch(wide, node.child[k]);
                     stack.push(node.child[k], dist[k]);
                 }
                 code = node.child[i];
@@ -432,7 +492,6 @@ fn run<K: Kernel, L: Leaves>(
             mask &= mask - 1;
             if mask == 0 {
                 let (near, far) = if dist[j] < dist[i] { (j, i) } else { (i, j) };
-                kernel.prefetch(wide, node.child[far]);
                 stack.push(node.child[far], dist[far]);
                 code = node.child[near];
                 continue 'outer;
@@ -456,7 +515,6 @@ fn run<K: Kernel, L: Leaves>(
                 }
             }
             for &(c, t) in &hits[..n - 1] {
-                kernel.prefetch(wide, c);
                 stack.push(c, t);
             }
             code = hits[n - 1].0;

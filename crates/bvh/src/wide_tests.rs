@@ -98,6 +98,7 @@ fn leaf_test_is_bit_identical() {
         let count = 1 + rng.below(LANES as u64) as usize;
         let mut block = Block {
             v: [[f32::NAN; LANES]; 9],
+            id: [0; LANES],
             first: 0,
             count: count as u32,
             triangles: true,
@@ -107,11 +108,7 @@ fn leaf_test_is_bit_identical() {
         let base = [rng.vec(), rng.vec(), rng.vec()];
         for lane in 0..count {
             for (k, &shared) in base.iter().enumerate() {
-                let v = if rng.below(3) == 0 {
-                    shared
-                } else {
-                    rng.vec()
-                };
+                let v = if rng.below(3) == 0 { shared } else { rng.vec() };
                 for a in 0..3 {
                     block.v[3 * k + a][lane] = v[a];
                 }

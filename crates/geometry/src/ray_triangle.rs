@@ -68,7 +68,9 @@ impl WatertightRay {
         if d[kz] < 0.0 {
             std::mem::swap(&mut kx, &mut ky);
         }
-        let (sx, sy, sz) = (d[kx] / d[kz], d[ky] / d[kz], 1.0 / d[kz]);
+        // One vector division: per lane exactly `d[kx] / d[kz]`, `d[ky] / d[kz]`, `1 / d[kz]`.
+        let s = Vec3A::new(d[kx], d[ky], 1.0) / Vec3A::splat(d[kz]);
+        let (sx, sy, sz) = (s.x, s.y, s.z);
         let e = |k: usize| Vec3A::AXES[k];
         // Rows of M as the columns of its transpose; M · a = (rowₓ · a, row_y · a, row_z · a).
         let rows = Mat3A::from_cols(e(kx) - sx * e(kz), e(ky) - sy * e(kz), sz * e(kz));
