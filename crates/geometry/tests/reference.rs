@@ -31,7 +31,7 @@ fn ray_through(rng: &mut Rng, target: Vec3) -> Ray {
 
 /// Somewhere in the cube of half-size 10⁵ a third of the time, else near the origin.
 fn place(rng: &mut Rng, i: u32) -> Vec3 {
-    if i % 3 == 0 {
+    if i.is_multiple_of(3) {
         rng.cube(1e5)
     } else {
         rng.cube(1.0)

@@ -47,7 +47,7 @@ fn tiling_covers_every_pixel_once() {
         if !interior {
             return Vec2::new(x, y);
         }
-        if (i + j) % 4 == 0 {
+        if (i + j).is_multiple_of(4) {
             // Exactly on a pixel centre.
             return Vec2::new(x.floor() + 0.5, y.floor() + 0.5);
         }
@@ -71,7 +71,7 @@ fn tiling_covers_every_pixel_once() {
                 [[a, b, d], [b, c, d]]
             };
             for (k, t) in pair.into_iter().enumerate() {
-                let t = if (i + 2 * j + k as u32) % 3 == 0 {
+                let t = if (i + 2 * j + k as u32).is_multiple_of(3) {
                     [t[0], t[2], t[1]]
                 } else {
                     t

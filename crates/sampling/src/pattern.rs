@@ -122,7 +122,7 @@ impl FromStr for Pattern {
 pub fn strata(n: u32) -> UVec2 {
     assert!(n > 0, "strata: n must be positive");
     let mut ny = n.isqrt();
-    while n % ny != 0 {
+    while !n.is_multiple_of(ny) {
         ny -= 1;
     }
     UVec2::new(n / ny, ny)

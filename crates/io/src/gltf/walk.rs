@@ -330,7 +330,7 @@ impl Walk<'_> {
 fn triangles(indices: &[u32], mode: Mode) -> Option<Vec<[u32; 3]>> {
     let n = indices.len();
     match mode {
-        Mode::Triangles if n % 3 == 0 => Some(
+        Mode::Triangles if n.is_multiple_of(3) => Some(
             indices
                 .chunks_exact(3)
                 .map(|t| [t[0], t[1], t[2]])

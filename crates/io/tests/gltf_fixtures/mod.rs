@@ -41,7 +41,7 @@ pub fn data_uri(data: &[u8]) -> String {
 /// zeros) if `bin` is given.
 pub fn glb(json: &str, bin: Option<&[u8]>) -> Vec<u8> {
     let mut j = json.as_bytes().to_vec();
-    while j.len() % 4 != 0 {
+    while !j.len().is_multiple_of(4) {
         j.push(b' ');
     }
     let mut body = Vec::new();
