@@ -5,7 +5,7 @@
 //! Buffer against the BVH for shadow rays.
 //!
 //! ```text
-//! cargo bench --bench bvh [--features embree] -- [--quick] [build] [trace] [crossover] [lightbuffer]
+//! cargo bench --bench bvh [--features embree] -- [--quick] [build] [trace] [crossover] [lightbuffer] [render]
 //! ```
 //!
 //! Every case runs its competitors interleaved, round after round, and reports medians, so
@@ -13,6 +13,7 @@
 //! CSV to `target/bench/bvh.csv`.
 
 mod obvhs_raw;
+mod render;
 mod scenes;
 
 #[cfg(feature = "embree")]
@@ -26,18 +27,18 @@ use strahl::bvh::{Bvh, Isa, Layout, LightBuffer, Quality};
 use strahl::geometry::{Intersect, PrimitiveList, Ray, TraversalStats};
 use strahl::glam::Vec3;
 
-struct Report {
+pub(crate) struct Report {
     csv: String,
 }
 
 impl Report {
-    fn row(&mut self, section: &str, case: &str, what: &str, value: f64, unit: &str, note: &str) {
+    pub(crate) fn row(&mut self, section: &str, case: &str, what: &str, value: f64, unit: &str, note: &str) {
         println!("| {section} | {case} | {what} | {value:.3} {unit} | {note} |");
         writeln!(self.csv, "{section},{case},{what},{value},{unit},{note}").unwrap();
     }
 }
 
-fn median(mut v: Vec<f64>) -> f64 {
+pub(crate) fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
     v[v.len() / 2]
 }
@@ -132,6 +133,18 @@ fn build_section(report: &mut Report, quick: bool) {
                         drop(Bvh::with_quality(&prims, q))
                     });
                 }
+                time("strahl Bvh Fast binary (obvhs's build alone)".into(), &|| {
+                    drop(Bvh::with_layout(&prims, Quality::Fast, Layout::Binary))
+                });
+                time("strahl Bvh Fast compressed (old)".into(), &|| {
+                    drop(Bvh::with_layout(&prims, Quality::Fast, Layout::Compressed))
+                });
+                time("obvhs Bvh2 fast (raw)".into(), &|| {
+                    drop(obvhs_raw::build_bvh2(
+                        &tris,
+                        obvhs::BvhBuildParams::fast_build(),
+                    ))
+                });
                 time("obvhs CwBvh very_fast".into(), &|| {
                     drop(obvhs_raw::build_cwbvh(
                         &tris,
@@ -218,6 +231,10 @@ fn trace_section(report: &mut Report, quick: bool) {
             ("incoherent", &incoherent, false),
             ("shadow", &shadow, true),
         ] {
+            // `BVH_BENCH_KIND=primary|incoherent|shadow` traces only that kind of ray.
+            if std::env::var("BVH_BENCH_KIND").is_ok_and(|k| k != kind) {
+                continue;
+            }
             let occl = kind == "shadow";
             let mut queries: Vec<(&str, Query<'_>)> = Vec::new();
             // The default tree (wide layout, the CPU's best kernels) first, then the same tree
@@ -431,6 +448,9 @@ fn main() {
     }
     if run("lightbuffer") {
         light_buffer_section(&mut report, quick);
+    }
+    if run("render") {
+        render::render_section(&mut report, quick);
     }
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
     std::fs::create_dir_all(dir).unwrap();

@@ -24,6 +24,11 @@ pub(crate) fn build_cwbvh(tris: &[Triangle], params: BvhBuildParams) -> obvhs::c
     obvhs::cwbvh::builder::build_cwbvh_from_tris(&o, params, &mut Duration::default())
 }
 
+pub(crate) fn build_bvh2(tris: &[Triangle], params: BvhBuildParams) -> obvhs::bvh2::Bvh2 {
+    let o: Vec<_> = tris.iter().map(convert).collect();
+    obvhs::bvh2::builder::build_bvh2_from_tris(&o, params, &mut Duration::default())
+}
+
 impl Raw {
     pub(crate) fn new(tris: &[Triangle], params: BvhBuildParams) -> Self {
         let o: Vec<_> = tris.iter().map(convert).collect();
