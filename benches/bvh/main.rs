@@ -32,7 +32,15 @@ pub(crate) struct Report {
 }
 
 impl Report {
-    pub(crate) fn row(&mut self, section: &str, case: &str, what: &str, value: f64, unit: &str, note: &str) {
+    pub(crate) fn row(
+        &mut self,
+        section: &str,
+        case: &str,
+        what: &str,
+        value: f64,
+        unit: &str,
+        note: &str,
+    ) {
         println!("| {section} | {case} | {what} | {value:.3} {unit} | {note} |");
         writeln!(self.csv, "{section},{case},{what},{value},{unit},{note}").unwrap();
     }
@@ -106,7 +114,11 @@ fn build_section(report: &mut Report, quick: bool) {
     } else {
         vec![("sphere-100k", 224), ("sphere-1m", 708)]
     };
+    let mesh = std::env::var("BVH_BENCH_MESH").ok();
     for (name, n) in meshes {
+        if mesh.as_ref().is_some_and(|m| !name.contains(m.as_str())) {
+            continue;
+        }
         let tris = scenes::sphere(n);
         let prims = scenes::primitives(&tris);
         let case = format!("{name} ({} tris)", tris.len());
@@ -133,9 +145,10 @@ fn build_section(report: &mut Report, quick: bool) {
                         drop(Bvh::with_quality(&prims, q))
                     });
                 }
-                time("strahl Bvh Fast binary (obvhs's build alone)".into(), &|| {
-                    drop(Bvh::with_layout(&prims, Quality::Fast, Layout::Binary))
-                });
+                time(
+                    "strahl Bvh Fast binary (obvhs's build alone)".into(),
+                    &|| drop(Bvh::with_layout(&prims, Quality::Fast, Layout::Binary)),
+                );
                 time("strahl Bvh Fast compressed (old)".into(), &|| {
                     drop(Bvh::with_layout(&prims, Quality::Fast, Layout::Compressed))
                 });

@@ -19,12 +19,13 @@ fn scenes(quick: bool) -> Vec<(String, Scene)> {
         .with_resolution(size, size)
         .expect("a valid resolution");
     let n = if quick { 224 } else { 708 };
-    let sphere = Mesh::from_triangles(&scenes::sphere(n))
-        .transformed(&Affine3A::from_scale_rotation_translation(
+    let sphere = Mesh::from_triangles(&scenes::sphere(n)).transformed(
+        &Affine3A::from_scale_rotation_translation(
             Vec3::splat(120.0),
             Default::default(),
             Vec3::new(278.0, 120.0, 280.0),
-        ));
+        ),
+    );
     let tris = sphere.len();
     let with_sphere = cornell
         .to_builder()
@@ -33,7 +34,10 @@ fn scenes(quick: bool) -> Vec<(String, Scene)> {
         .expect("a valid scene");
     vec![
         (format!("cornell-box {size}²"), cornell),
-        (format!("cornell-box + sphere ({tris} tris) {size}²"), with_sphere),
+        (
+            format!("cornell-box + sphere ({tris} tris) {size}²"),
+            with_sphere,
+        ),
     ]
 }
 

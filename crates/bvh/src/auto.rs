@@ -9,11 +9,12 @@ use crate::{Bvh, Quality};
 /// [`Accelerator::new`] uses it ("skip what a scene does not need").
 ///
 /// Measured by the `bvh` benchmark (`cargo bench --bench bvh -- crossover`): camera rays
-/// through random triangle soups, 1 thread, medians of 4 scenes × 5 rounds. Brute force was
-/// 2.2× the BVH's rate at 1 triangle, 1.05× at 4, 0.62× at 8 and 0.06× at 256: the crossover
-/// lies between 4 and 8 (the 8-wide BVH costs one node test where brute force tests every
-/// triangle).
-pub const BRUTE_FORCE_MAX_PRIMITIVES: usize = 4;
+/// through random triangle soups, 1 thread, medians of 4 scenes × 5 rounds, with the wide
+/// layout's AVX2 kernels (AMD EPYC, 2 cores). Brute force was 1.43× the BVH's rate at 1
+/// triangle, 1.06× at 2, 0.72× at 4, 0.55× at 8 and 0.03× at 256: the crossover lies between
+/// 2 and 4 (one 8-wide node test and one four-triangle leaf test cost about what two scalar
+/// triangle tests do). With obvhs's compressed layout it lay between 4 and 8.
+pub const BRUTE_FORCE_MAX_PRIMITIVES: usize = 2;
 
 /// The geometry of a scene behind one [`Intersect`]: brute force for a handful of primitives,
 /// a [`Bvh`] otherwise.

@@ -49,10 +49,16 @@ impl Slab {
     }
 }
 
-/// Builds the tree over `boxes` (PLOC and reinsertion), in `layout` if its depth allows.
-pub(crate) fn build_tree(boxes: &[ObvhsAabb], p: BvhBuildParams, layout: Layout) -> (Tree, usize) {
+/// Builds the tree over `boxes` (PLOC and reinsertion): the compressed layout if asked for and
+/// its depth allows (with that depth), else a binary tree with leaves collapsed for `layout`
+/// (its depth left to the caller, which converts it or measures it).
+pub(crate) fn build_tree(
+    boxes: &[ObvhsAabb],
+    p: BvhBuildParams,
+    layout: Layout,
+) -> (Tree, Option<usize>) {
     if boxes.is_empty() {
-        return (Tree::Binary(Bvh2::default()), 0);
+        return (Tree::Binary(Bvh2::default()), Some(0));
     }
     let indices = (0..boxes.len() as u32).collect();
     let mut bvh2 = PlocBuilder::with_capacity(boxes.len()).build(
@@ -64,10 +70,12 @@ pub(crate) fn build_tree(boxes: &[ObvhsAabb], p: BvhBuildParams, layout: Layout)
     );
     let mut reinsertion = ReinsertionOptimizer::default();
     reinsertion.run(&mut bvh2, p.reinsertion_batch_ratio, None);
-    let depth = tree_depth(&bvh2);
-    if layout == Layout::Compressed && depth <= WIDE_MAX_BINARY_DEPTH {
-        let wide = bvh2_to_cwbvh(&bvh2, p.max_prims_per_leaf.clamp(1, 3), true, false);
-        return (Tree::Compressed(wide), depth);
+    if layout == Layout::Compressed {
+        let depth = tree_depth(&bvh2);
+        if depth <= WIDE_MAX_BINARY_DEPTH {
+            let wide = bvh2_to_cwbvh(&bvh2, p.max_prims_per_leaf.clamp(1, 3), true, false);
+            return (Tree::Compressed(wide), Some(depth));
+        }
     }
     // As obvhs's `build_bvh2`: SAH leaf collapse and a second reinsertion pass.
     // The wide layout's leaves are blocks of four triangles.
@@ -82,8 +90,7 @@ pub(crate) fn build_tree(boxes: &[ObvhsAabb], p: BvhBuildParams, layout: Layout)
     );
     let ratio = p.reinsertion_batch_ratio * p.post_collapse_reinsertion_batch_ratio_multiplier;
     reinsertion.run(&mut bvh2, ratio, None);
-    let depth = tree_depth(&bvh2);
-    (Tree::Binary(bvh2), depth)
+    (Tree::Binary(bvh2), None)
 }
 
 /// The depth of the tree below its root.

@@ -3,32 +3,67 @@
 //! Kay and Kajiya (1986) and Goldsmith and Salmon (1987): a tree of boxes, each containing its
 //! children, turns the brute-force O(rays × objects) into roughly O(rays × log objects). The tree
 //! is built by obvhs (Meister and Bittner's PLOC, with optional reinsertion and SAH leaf
-//! collapse, Meister et al. 2018 and 2020); strahl keeps obvhs's binary node layout (`Bvh2`)
-//! privately and traverses it with its own loop, because:
+//! collapse, Meister et al. 2018 and 2020) and converted into a layout of strahl's own, which
+//! strahl traverses with its own loop, because:
 //!
 //! - the leaf test must be the watertight one (obvhs's Möller–Trumbore leaks at shared edges);
-//! - the node test must be conservative (pbrt-v4's `1 + 2γ₃` widening, and a ray lying in a
-//!   box's face plane is inside it), where obvhs's loses grazing hits;
+//! - the node test must be conservative (a ray that meets a box never misses it, and a ray
+//!   lying in a box's face plane is inside it), where obvhs's loses grazing hits;
 //! - rays carry a time for moving primitives, and queries fill [`TraversalStats`].
 //!
-//! Traversal is front to back: of the two children of a node the nearer is visited first and
-//! the farther one is pushed with its entry distance, and popped nodes whose entry lies beyond
-//! the closest hit so far are skipped. Shadow rays stop at the first blocker.
+//! # The wide layout ([`Layout::Wide`], the default)
+//!
+//! - **Nodes** hold eight child boxes in structure-of-arrays form (per axis, the eight minima,
+//!   then the eight maxima: one 256-bit register each) and the eight children's codes. The
+//!   conversion from obvhs's binary tree gives each node the binary nodes below it, opening
+//!   first a subtree whose leaves all fit into the free lanes (so that few nodes are left
+//!   with few children) and otherwise the one of largest surface area.
+//! - **Leaves** are blocks of up to four triangles, their vertices in structure-of-arrays form;
+//!   the build collapses the binary tree's leaves to at most four primitives (SAH leaf
+//!   collapse). Other shapes, and moving primitives, are tested one by one.
+//! - **The node test** computes for all eight lanes at once `t = (plane − o) · (1/d)`, entry
+//!   planes chosen by the sign bit of `d` (so −0.0 agrees with its reciprocal −∞), exit
+//!   distances with the reciprocal widened once per ray, `(1/d)(1 + 2γ₄)` (Ize 2013): with
+//!   unit roundoff ε an entry distance is at most `(1 + ε)³` times its exact value and an exit
+//!   distance at least `(1 − ε)⁴(1 + 2γ₄) ≥ (1 + ε)³` times its own, so no box a ray meets is
+//!   missed. Intervals are combined with `maxps`/`minps`, which return their second operand
+//!   when the first is NaN: a ray in a slab's plane (`0 · ∞`) keeps its interval.
+//! - **The leaf test** evaluates Woop, Benthin and Wald's watertight test with the arithmetic
+//!   of [`WatertightRay`] (lane by lane, operation for operation, no fused multiply–add) on
+//!   the four triangles at once; a lane whose edge
+//!   function rounds to exactly zero is recomputed in f64 as the scalar test does. Candidates
+//!   are then committed in leaf order with the exact interval test against the closest hit so
+//!   far, so a hit is bit-identical to brute force's (up to the sign of a zero barycentric).
+//! - **Traversal** is front to back for closest hits: of the children a ray enters, the
+//!   nearest is visited next and the others are pushed farthest first; popped entries beyond
+//!   the closest hit so far are skipped. Occlusion rays take children in lane order and stop at
+//!   the first blocker. For trees larger than a core's cache the children to visit are
+//!   prefetched together, so their cache misses overlap. The stack lives on the machine stack
+//!   (32 entries) and spills to the heap for deeper trees.
+//! - **Kernels** ([`Isa`]): AVX2 (eight boxes in one 256-bit test, four triangles in one
+//!   128-bit test) when the CPU has it, detected at run time, else the scalar twins, which the
+//!   compiler vectorises for the target's baseline. Both give bit-identical answers and
+//!   counters (tested), so only the speed depends on the machine. The crate's only `unsafe`
+//!   is in its SIMD module (the architecture document's rule).
+//!
+//! [`Layout::Compressed`] (obvhs's own 8-wide nodes, its node test, strahl's leaf test) and
+//! [`Layout::Binary`] (binary nodes, strahl's conservative slab test) stay for comparison;
+//! the `bvh` benchmark measures all three against Embree 3.
 //!
 //! Moving primitives (a displacement `m` over the shutter interval) are bounded by their swept
 //! boxes `B ∪ (B + m)`; the leaf test places the primitive at `p + time · m` for the ray's time.
 
-use std::sync::OnceLock;
-
-use glam::{UVec2, Vec2, Vec3, Vec3A};
+use glam::{UVec2, Vec3, Vec3A};
 use obvhs::{BvhBuildParams, aabb::Aabb as ObvhsAabb, bvh2::Bvh2, cwbvh::CwBvh};
 use strahl_geometry::{
     Aabb, ClosestHit, Hit, Intersect, Primitive, Ray, TraversalStats, WatertightRay,
 };
 
-use crate::build::{Slab, build_tree};
+use crate::Isa;
+use crate::build::{Slab, build_tree, tree_depth};
 use crate::simd::Avx2;
-use crate::wide::{self, Block, Kernel, LaneHits, LeafRay, Leaves, Scalar, Wide};
+use crate::visit::{Any, Closest, Visit, WideLeaves};
+use crate::wide::{self, LeafRay, Scalar, Wide};
 
 /// How much effort the build spends on tree quality, mapped onto obvhs's build presets.
 ///
@@ -91,48 +126,6 @@ pub enum Layout {
     Binary,
 }
 
-/// The instruction set of the [`Layout::Wide`] traversal's node and leaf tests.
-///
-/// Every variant gives bit-identical hits and occlusion answers (tested on the same rays), so
-/// the choice changes only the speed. [`Isa::detect`] picks the best one the CPU has when a
-/// tree is built; the environment variable `STRAHL_BVH_ISA=scalar` forces [`Isa::Scalar`]
-/// (for comparisons and tests), and [`Bvh::with_isa`] chooses per tree.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-pub enum Isa {
-    /// Plain Rust, lane by lane; the compiler vectorises parts of it for the target's baseline
-    /// (SSE2 on x86-64, NEON on AArch64). Runs everywhere.
-    Scalar,
-    /// AVX2: the eight boxes of a node in one 256-bit test, the four triangles of a leaf
-    /// block in one 128-bit watertight test.
-    Avx2,
-}
-
-impl Isa {
-    /// The best instruction set this CPU runs, or [`Isa::Scalar`] if the environment variable
-    /// `STRAHL_BVH_ISA` is `scalar` (read once per process).
-    #[must_use]
-    pub fn detect() -> Self {
-        static BEST: OnceLock<Isa> = OnceLock::new();
-        *BEST.get_or_init(|| {
-            let forced = std::env::var("STRAHL_BVH_ISA").is_ok_and(|v| v == "scalar");
-            if !forced && Self::Avx2.is_supported() {
-                Self::Avx2
-            } else {
-                Self::Scalar
-            }
-        })
-    }
-
-    /// Whether this CPU runs it.
-    #[must_use]
-    pub fn is_supported(self) -> bool {
-        match self {
-            Self::Scalar => true,
-            Self::Avx2 => Avx2::detect().is_some(),
-        }
-    }
-}
-
 /// Depth up to which the traversal stack lives on the machine stack.
 const STACK: usize = 64;
 
@@ -176,13 +169,13 @@ const WIDE_SHIFT: f32 = 2e-4;
 /// ```
 #[derive(Clone)]
 pub struct Bvh {
-    tree: Tree,
+    pub(crate) tree: Tree,
     /// The primitives in leaf order: a leaf's range indexes this directly.
-    primitives: Vec<Primitive>,
+    pub(crate) primitives: Vec<Primitive>,
     /// The caller's index of each primitive, in leaf order.
-    ids: Vec<u32>,
+    pub(crate) ids: Vec<u32>,
     /// Displacements over the shutter interval, in leaf order; empty if nothing moves.
-    motion: Vec<Vec3>,
+    pub(crate) motion: Vec<Vec3>,
     /// The number of primitives given to the build (degenerate ones included).
     len: usize,
     aabb: Aabb,
@@ -270,26 +263,23 @@ impl Bvh {
                 _ => b,
             }
         };
-        let keep: Vec<usize> = (0..primitives.len())
-            .filter(|&i| !primitives[i].is_degenerate())
-            .filter(|&i| {
-                let b = swept(i);
-                b.min.is_finite() && b.max.is_finite() && !b.is_empty()
-            })
-            .collect();
-        let boxes: Vec<ObvhsAabb> = keep
-            .iter()
-            .map(|&i| {
-                // Padded by 2⁻¹⁶ of its magnitude, so that no geometry lies in a face plane of
-                // a node box and a ray parallel to a slab stays inside it over t ≤ 128·m (the
-                // wide traversal's node test clamps 1/d to 2²³; see `traverse_wide`).
-                let b = swept(i);
-                let m = b.min.abs().max(b.max.abs()).max_element();
-                let pad = Vec3::splat((m * BOX_PAD).max(f32::MIN_POSITIVE));
-                ObvhsAabb::new((b.min - pad).into(), (b.max + pad).into())
-            })
-            .collect();
-        let aabb = keep.iter().fold(Aabb::EMPTY, |a, &i| a.union(swept(i)));
+        let mut keep = Vec::with_capacity(primitives.len());
+        let mut boxes = Vec::with_capacity(primitives.len());
+        let mut aabb = Aabb::EMPTY;
+        for (i, p) in primitives.iter().enumerate() {
+            let b = swept(i);
+            if p.is_degenerate() || !(b.min.is_finite() && b.max.is_finite()) || b.is_empty() {
+                continue;
+            }
+            // Padded by 2⁻¹⁶ of its magnitude, so that no geometry lies in a face plane of a
+            // node box and a ray parallel to a slab stays inside it over t ≤ 128·m (the
+            // compressed traversal's node test clamps 1/d to 2²³; see `traverse_compressed`).
+            let m = b.min.abs().max(b.max.abs()).max_element();
+            let pad = Vec3::splat((m * BOX_PAD).max(f32::MIN_POSITIVE));
+            boxes.push(ObvhsAabb::new((b.min - pad).into(), (b.max + pad).into()));
+            keep.push(i);
+            aabb = aabb.union(b);
+        }
         let (tree, depth) = build_tree(&boxes, quality.params(), layout);
         let indices = match &tree {
             Tree::Binary(t) => &t.primitive_indices,
@@ -305,11 +295,16 @@ impl Bvh {
         } else {
             Vec::new()
         };
-        let tree = match tree {
-            Tree::Binary(t) if layout == Layout::Wide => {
-                Tree::Wide(Wide::new(&t, &primitives_laid, &ids, moving))
+        let (tree, depth) = match (tree, depth) {
+            (Tree::Binary(t), None) if layout == Layout::Wide => {
+                let (wide, depth) = Wide::new(&t, &primitives_laid, &ids, moving);
+                (Tree::Wide(wide), depth)
             }
-            other => other,
+            (Tree::Binary(t), None) => {
+                let depth = tree_depth(&t);
+                (Tree::Binary(t), depth)
+            }
+            (tree, depth) => (tree, depth.unwrap_or(0)),
         };
         Self {
             avx2: (Isa::detect() == Isa::Avx2).then(Avx2::detect).flatten(),
@@ -577,146 +572,6 @@ impl Bvh {
         stats.primitive_tests += visit.tests;
         stats.early_exits += u64::from(visit.blocked);
         visit.blocked
-    }
-}
-
-/// What a traversal does at the leaves.
-trait Visit {
-    /// Whether the nearest hit is wanted (see [`Leaves::ORDERED`]).
-    const ORDERED: bool;
-    /// The current end of the ray's interval.
-    fn t_max(&self) -> f32;
-    /// Tests the primitives `first..first + count` (leaf order); `false` stops the traversal.
-    fn leaf(&mut self, bvh: &Bvh, first: usize, count: usize) -> bool;
-    /// Tests a block of the wide layout; `false` stops the traversal.
-    fn block<K: Kernel>(&mut self, bvh: &Bvh, kernel: K, block: &Block) -> bool;
-}
-
-/// A [`Visit`] as the wide traversal sees it.
-struct WideLeaves<'a, V> {
-    bvh: &'a Bvh,
-    visit: &'a mut V,
-}
-
-impl<V: Visit> Leaves for WideLeaves<'_, V> {
-    const ORDERED: bool = V::ORDERED;
-
-    #[inline(always)]
-    fn t_max(&self) -> f32 {
-        self.visit.t_max()
-    }
-
-    #[inline(always)]
-    fn block<K: Kernel>(&mut self, kernel: K, block: &Block) -> bool {
-        self.visit.block(self.bvh, kernel, block)
-    }
-}
-
-/// Closest hit: every leaf the ray reaches before the closest hit so far.
-struct Closest {
-    hit: ClosestHit,
-    leaf: LeafRay,
-    time: f32,
-}
-
-impl Visit for Closest {
-    const ORDERED: bool = true;
-
-    #[inline(always)]
-    fn t_max(&self) -> f32 {
-        self.hit.t_max()
-    }
-
-    #[inline(always)]
-    fn leaf(&mut self, bvh: &Bvh, first: usize, count: usize) -> bool {
-        for i in first..first + count {
-            match bvh.motion.get(i) {
-                Some(&m) => self
-                    .hit
-                    .test_moved(&bvh.primitives[i], bvh.ids[i], self.time * m),
-                None => self.hit.test(&bvh.primitives[i], bvh.ids[i]),
-            };
-        }
-        true
-    }
-
-    #[inline(always)]
-    fn block<K: Kernel>(&mut self, bvh: &Bvh, kernel: K, b: &Block) -> bool {
-        let first = b.first as usize;
-        if !b.triangles {
-            return self.leaf(bvh, first, b.count as usize);
-        }
-        self.hit.count_tests(u64::from(b.count));
-        let mut h = LaneHits::default();
-        let mut mask = kernel.block(b, &self.leaf, self.hit.t_max(), &mut h);
-        // The candidates passed against the interval at the block's start; in leaf order each
-        // must still beat the hits before it, as the one-by-one test would require.
-        while mask != 0 {
-            let i = mask.trailing_zeros() as usize;
-            mask &= mask - 1;
-            let t_max = self.hit.t_max();
-            if h.t_signed[i] < t_max * h.det_abs[i] && h.t[i] < t_max {
-                let uv = Vec2::new(h.b1[i], h.b2[i]);
-                let hit = Hit {
-                    t: h.t[i],
-                    primitive: 0,
-                    uv,
-                };
-                self.hit.record_triangle(hit, b.id[i]);
-            }
-        }
-        true
-    }
-}
-
-/// Occlusion: stop at the first blocker.
-struct Any {
-    ray: Ray,
-    tri: WatertightRay,
-    leaf: LeafRay,
-    blocked: bool,
-    tests: u64,
-}
-
-impl Visit for Any {
-    const ORDERED: bool = false;
-
-    #[inline(always)]
-    fn t_max(&self) -> f32 {
-        self.ray.t_max
-    }
-
-    #[inline(always)]
-    fn leaf(&mut self, bvh: &Bvh, first: usize, count: usize) -> bool {
-        for i in first..first + count {
-            self.tests += 1;
-            let p = &bvh.primitives[i];
-            self.blocked = match bvh.motion.get(i) {
-                Some(&m) if m != Vec3::ZERO => {
-                    let moved = Ray {
-                        origin: self.ray.origin - self.ray.time * m,
-                        ..self.ray
-                    };
-                    p.intersect_t(&moved).is_some()
-                }
-                _ => p.occludes(&self.ray, &self.tri),
-            };
-            if self.blocked {
-                return false;
-            }
-        }
-        true
-    }
-
-    #[inline(always)]
-    fn block<K: Kernel>(&mut self, bvh: &Bvh, kernel: K, b: &Block) -> bool {
-        if !b.triangles {
-            return self.leaf(bvh, b.first as usize, b.count as usize);
-        }
-        self.tests += u64::from(b.count);
-        let mut h = LaneHits::default();
-        self.blocked = kernel.block(b, &self.leaf, self.ray.t_max, &mut h) != 0;
-        !self.blocked
     }
 }
 

@@ -5,8 +5,9 @@
 //! [`Intersect`](strahl_geometry::Intersect), and the same [`TraversalStats`] counters, so
 //! that a user can see and measure the difference:
 //!
-//! - [`Bvh`]: a bounding volume hierarchy built by obvhs (PLOC) and traversed front to back,
-//!   with moving primitives bounded by swept boxes;
+//! - [`Bvh`]: a bounding volume hierarchy built by obvhs (PLOC), converted into 8-wide nodes
+//!   and traversed front to back with SIMD node and leaf tests picked for the CPU at run time
+//!   ([`Isa`]), with moving primitives bounded by swept boxes;
 //! - [`Accelerator`]: the scene-level choice between brute force and a BVH, by a measured
 //!   primitive count;
 //! - [`Octree`]: the lecture's example of a spatial hierarchy, for comparison;
@@ -26,14 +27,17 @@ mod auto;
 mod build;
 pub mod bvh;
 mod counter;
+mod isa;
 pub mod light_buffer;
 pub mod octree;
 mod simd;
+mod visit;
 mod wide;
 
 pub use auto::{Accelerator, BRUTE_FORCE_MAX_PRIMITIVES};
 #[doc(inline)]
-pub use bvh::{Bvh, Isa, Layout, Quality};
+pub use bvh::{Bvh, Layout, Quality};
+pub use isa::Isa;
 #[doc(inline)]
 pub use light_buffer::LightBuffer;
 #[doc(inline)]

@@ -73,25 +73,34 @@ impl Wide {
     ///
     /// # Panics
     /// If a leaf holds more than 64 primitives or there are more than 2²⁷ blocks.
-    pub(crate) fn new(bvh2: &Bvh2, primitives: &[Primitive], ids: &[u32], moving: bool) -> Self {
+    ///
+    /// Returns the tree and the binary tree's depth.
+    pub(crate) fn new(
+        bvh2: &Bvh2,
+        primitives: &[Primitive],
+        ids: &[u32],
+        moving: bool,
+    ) -> (Self, usize) {
         let mut wide = Self::default();
         if bvh2.nodes.is_empty() {
-            return wide;
+            return (wide, 0);
         }
-        let area = |n: usize| {
-            let e = bvh2.nodes[n].aabb().diagonal();
-            e.x * e.y + e.y * e.z + e.z * e.x
-        };
-        // Leaves below each binary node, children before parents (reinsertion leaves no
-        // order of indices to rely on).
+        // Per binary node: its half surface area, and the leaves below it (children before
+        // parents; reinsertion leaves no order of indices to rely on).
+        let mut area = vec![0.0f32; bvh2.nodes.len()];
         let mut below = vec![1u32; bvh2.nodes.len()];
         let mut order = Vec::with_capacity(bvh2.nodes.len());
-        let mut todo = vec![0usize];
-        while let Some(n) = todo.pop() {
+        let mut depth = 0;
+        let mut todo = vec![(0usize, 0usize)];
+        while let Some((n, d)) = todo.pop() {
             order.push(n);
+            depth = depth.max(d);
             let node = &bvh2.nodes[n];
+            let e = node.aabb().diagonal();
+            area[n] = e.x * e.y + e.y * e.z + e.z * e.x;
             if !node.is_leaf() {
-                todo.extend([node.first_index as usize, node.first_index as usize + 1]);
+                let c = node.first_index as usize;
+                todo.extend([(c, d + 1), (c + 1, d + 1)]);
             }
         }
         for &n in order.iter().rev() {
@@ -101,6 +110,7 @@ impl Wide {
                 below[n] = below[c] + below[c + 1];
             }
         }
+        let area = |n: usize| area[n];
         wide.nodes.push(Node::EMPTY);
         let mut todo = vec![(0usize, 0usize)];
         while let Some((src, dst)) = todo.pop() {
@@ -151,7 +161,7 @@ impl Wide {
         let bytes =
             std::mem::size_of_val(&wide.nodes[..]) + std::mem::size_of_val(&wide.blocks[..]);
         wide.prefetch = bytes > PREFETCH_BYTES;
-        wide
+        (wide, depth)
     }
 
     /// The blocks of one leaf; returns its child code.
