@@ -52,6 +52,20 @@ pub(crate) struct Block {
     pub(crate) triangles: bool,
 }
 
+/// A binary node as the conversion reads it.
+struct Flat {
+    /// `[min, max]` per axis, as the nodes store them.
+    aabb: [f32; 6],
+    /// Half the surface area; −1 for a leaf.
+    area: f32,
+    /// Inner node: the children's indices.
+    children: [u32; 2],
+    /// Leaf: its first primitive (leaf order) and their number.
+    prims: [u32; 2],
+    /// The number of leaves below.
+    leaves: u32,
+}
+
 /// The wide tree: node 0 is the root; empty when the tree holds no primitive.
 #[derive(Clone, Debug, Default)]
 pub(crate) struct Wide {
@@ -85,71 +99,104 @@ impl Wide {
         if bvh2.nodes.is_empty() {
             return (wide, 0);
         }
-        // Per binary node: its half surface area, and the leaves below it (children before
-        // parents; reinsertion leaves no order of indices to rely on).
-        let mut area = vec![0.0f32; bvh2.nodes.len()];
-        let mut below = vec![1u32; bvh2.nodes.len()];
-        let mut order = Vec::with_capacity(bvh2.nodes.len());
+        // The binary nodes copied in depth-first order (reinsertion scatters them; the passes
+        // below then read them nearly in order): box, children or primitives, and the number
+        // of leaves below, summed children before parents.
+        let mut flat: Vec<Flat> = Vec::with_capacity(bvh2.nodes.len());
         let mut depth = 0;
-        let mut todo = vec![(0usize, 0usize)];
-        while let Some((n, d)) = todo.pop() {
-            order.push(n);
+        let mut todo = vec![(0usize, u32::MAX, 0usize)];
+        while let Some((n, parent, d)) = todo.pop() {
+            let node = &bvh2.nodes[n];
+            let at = flat.len() as u32;
+            if let Some(p) = flat.get_mut(parent as usize) {
+                if p.children[0] == u32::MAX {
+                    p.children[0] = at;
+                } else {
+                    p.children[1] = at;
+                }
+            }
             depth = depth.max(d);
-            let node = &bvh2.nodes[n];
+            let leaf = node.is_leaf();
             let e = node.aabb().diagonal();
-            area[n] = e.x * e.y + e.y * e.z + e.z * e.x;
-            if !node.is_leaf() {
+            flat.push(Flat {
+                aabb: {
+                    let b = node.aabb();
+                    [b.min.x, b.min.y, b.min.z, b.max.x, b.max.y, b.max.z]
+                },
+                area: if leaf {
+                    -1.0
+                } else {
+                    e.x * e.y + e.y * e.z + e.z * e.x
+                },
+                children: [u32::MAX; 2],
+                prims: [node.first_index, node.prim_count],
+                leaves: 1,
+            });
+            if !leaf {
                 let c = node.first_index as usize;
-                todo.extend([(c, d + 1), (c + 1, d + 1)]);
+                // The first child is visited (and numbered) first.
+                todo.extend([(c + 1, at, d + 1), (c, at, d + 1)]);
             }
         }
-        for &n in order.iter().rev() {
-            let node = &bvh2.nodes[n];
-            if !node.is_leaf() {
-                let c = node.first_index as usize;
-                below[n] = below[c] + below[c + 1];
+        let mut blocks = 0;
+        for n in (0..flat.len()).rev() {
+            if flat[n].area >= 0.0 {
+                let [a, b] = flat[n].children;
+                flat[n].leaves = flat[a as usize].leaves + flat[b as usize].leaves;
+            } else {
+                blocks += (flat[n].prims[1] as usize).div_ceil(LANES);
             }
         }
-        let area = |n: usize| area[n];
+        // Reserved once: growing them would copy them several times over.
+        wide.blocks.reserve_exact(blocks);
+        wide.nodes.reserve(flat[0].leaves as usize / 4 + 1);
+        // A lane being filled: the node, its surface area (−1 for a leaf, which cannot be
+        // opened) and its leaves.
+        let lane = |n: usize| (n, flat[n].area, flat[n].leaves as usize);
         wide.nodes.push(Node::EMPTY);
         let mut todo = vec![(0usize, 0usize)];
         while let Some((src, dst)) = todo.pop() {
-            let root = &bvh2.nodes[src];
-            let mut lanes = [0usize; WIDTH];
+            let mut lanes = [(0usize, 0.0f32, 0usize); WIDTH];
             let mut len = 1;
-            lanes[0] = src;
-            if !root.is_leaf() {
-                lanes[..2]
-                    .copy_from_slice(&[root.first_index as usize, root.first_index as usize + 1]);
+            lanes[0] = lane(src);
+            if lanes[0].1 >= 0.0 {
+                let [c0, c1] = flat[src].children.map(|c| c as usize);
+                lanes[..2].copy_from_slice(&[lane(c0), lane(c1)]);
                 len = 2;
                 while len < WIDTH {
                     // A subtree whose leaves all fit into the free lanes is opened first (it
                     // would otherwise become a node of few children); else the largest box.
-                    let inner = (0..len).filter(|&i| !bvh2.nodes[lanes[i]].is_leaf());
-                    let fits = inner
-                        .clone()
-                        .filter(|&i| below[lanes[i]] as usize <= WIDTH - len + 1)
-                        .max_by(|&i, &j| area(lanes[i]).total_cmp(&area(lanes[j])));
-                    let open = fits.or_else(|| {
-                        inner.max_by(|&i, &j| area(lanes[i]).total_cmp(&area(lanes[j])))
-                    });
-                    let Some(i) = open else { break };
-                    let first = bvh2.nodes[lanes[i]].first_index as usize;
-                    lanes[i] = first;
-                    lanes[len] = first + 1;
+                    let free = WIDTH - len + 1;
+                    let (mut fits, mut largest) = (None, None);
+                    for (i, &(_, area, leaves)) in lanes[..len].iter().enumerate() {
+                        if area < 0.0 {
+                            continue;
+                        }
+                        let better = |k: Option<usize>| k.is_none_or(|k| area > lanes[k].1);
+                        if leaves <= free && better(fits) {
+                            fits = Some(i);
+                        }
+                        if better(largest) {
+                            largest = Some(i);
+                        }
+                    }
+                    let Some(i) = fits.or(largest) else { break };
+                    let [c0, c1] = flat[lanes[i].0].children.map(|c| c as usize);
+                    lanes[i] = lane(c0);
+                    lanes[len] = lane(c1);
                     len += 1;
                 }
             }
             let mut node = Node::EMPTY;
-            for (lane, &n) in lanes[..len].iter().enumerate() {
-                let b = bvh2.nodes[n].aabb();
+            for (lane, &(n, area, _)) in lanes[..len].iter().enumerate() {
+                let b = flat[n].aabb;
                 for a in 0..3 {
-                    node.planes[a][0][lane] = b.min[a];
-                    node.planes[a][1][lane] = b.max[a];
+                    node.planes[a][0][lane] = b[a];
+                    node.planes[a][1][lane] = b[a + 3];
                 }
-                let src = &bvh2.nodes[n];
-                node.child[lane] = if src.is_leaf() {
-                    wide.leaf(src.first_index, src.prim_count, primitives, ids, moving)
+                node.child[lane] = if area < 0.0 {
+                    let [first, count] = flat[n].prims;
+                    wide.leaf(first, count, primitives, ids, moving)
                 } else {
                     wide.nodes.push(Node::EMPTY);
                     todo.push((n, wide.nodes.len() - 1));
