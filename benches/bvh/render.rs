@@ -45,6 +45,7 @@ pub(crate) fn render_section(report: &mut Report, quick: bool) {
     let spp = if quick { 1 } else { 16 };
     for (name, scene) in scenes(quick) {
         let (prims, _, _) = scene.primitives();
+        let name = format!("{name}, {} primitives", prims.len());
         let layouts = [
             ("strahl Bvh Fast (wide)", Layout::Wide),
             ("strahl Bvh Fast compressed (old)", Layout::Compressed),
