@@ -62,8 +62,9 @@ use strahl_geometry::{
 use crate::Isa;
 use crate::build::{Slab, build_tree, tree_depth};
 use crate::simd::Avx2;
+use crate::traverse;
 use crate::visit::{Any, Closest, Visit, WideLeaves};
-use crate::wide::{self, LeafRay, Scalar, Wide};
+use crate::wide::{LeafRay, Scalar, Wide};
 
 /// How much effort the build spends on tree quality, mapped onto obvhs's build presets.
 ///
@@ -404,7 +405,7 @@ impl Bvh {
                 let mut leaves = WideLeaves { bvh: self, visit };
                 stats.node_visits += match self.avx2 {
                     Some(k) => k.traverse(tree, ray, &mut leaves),
-                    None => wide::traverse(Scalar, tree, ray, &mut leaves),
+                    None => traverse::traverse(Scalar, tree, ray, &mut leaves),
                 };
             }
         }

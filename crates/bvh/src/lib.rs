@@ -31,6 +31,7 @@ mod isa;
 pub mod light_buffer;
 pub mod octree;
 mod simd;
+mod traverse;
 mod visit;
 mod wide;
 

@@ -4,7 +4,8 @@
 
 use strahl_geometry::Ray;
 
-use crate::wide::{Block, Kernel, LaneHits, LeafRay, Leaves, Node, NodeRay, WIDTH, Wide};
+use crate::traverse::Leaves;
+use crate::wide::{Block, Kernel, LaneHits, LeafRay, Node, NodeRay, WIDTH, Wide};
 
 /// Proof that this CPU runs AVX2: made only by [`Avx2::detect`].
 #[derive(Clone, Copy, Debug)]
@@ -20,7 +21,7 @@ impl Avx2 {
         None
     }
 
-    /// [`crate::wide::traverse`] with the AVX2 kernels, compiled for AVX2.
+    /// [`crate::traverse::traverse`] with the AVX2 kernels, compiled for AVX2.
     #[inline]
     pub(crate) fn traverse(self, wide: &Wide, ray: &Ray, leaves: &mut impl Leaves) -> u64 {
         #[cfg(target_arch = "x86_64")]
@@ -30,7 +31,7 @@ impl Avx2 {
         }
         #[cfg(not(target_arch = "x86_64"))]
         {
-            crate::wide::traverse(crate::wide::Scalar, wide, ray, leaves)
+            crate::traverse::traverse(crate::wide::Scalar, wide, ray, leaves)
         }
     }
 }
@@ -71,13 +72,12 @@ mod x86 {
     use strahl_geometry::Ray;
 
     use super::Avx2;
-    use crate::wide::{
-        Block, LANES, LaneHits, LeafRay, Leaves, Node, NodeRay, WIDTH, Wide, edges_f64,
-    };
+    use crate::traverse::Leaves;
+    use crate::wide::{Block, LANES, LaneHits, LeafRay, Node, NodeRay, WIDTH, Wide, edges_f64};
 
     #[target_feature(enable = "avx2")]
     pub(super) fn traverse(k: Avx2, wide: &Wide, ray: &Ray, leaves: &mut impl Leaves) -> u64 {
-        crate::wide::traverse(k, wide, ray, leaves)
+        crate::traverse::traverse(k, wide, ray, leaves)
     }
 
     /// Prefetches the node or the first block a child code names.

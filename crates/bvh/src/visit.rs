@@ -4,7 +4,8 @@ use glam::{Vec2, Vec3};
 use strahl_geometry::{ClosestHit, Hit, Ray, WatertightRay};
 
 use crate::Bvh;
-use crate::wide::{Block, Kernel, LaneHits, LeafRay, Leaves};
+use crate::traverse::Leaves;
+use crate::wide::{Block, Kernel, LaneHits, LeafRay};
 
 /// What a traversal does at the leaves.
 pub(crate) trait Visit {
