@@ -137,7 +137,7 @@ pub(crate) enum Tree {
     Wide(Wide),
 }
 
-/// The wide traversal's stack holds 32 node groups; binary trees up to this depth convert to
+/// The compressed traversal's stack (obvhs's) holds 32 node groups; binary trees up to this depth convert to
 /// 8-wide trees well within it (each wide level covers about three binary ones).
 pub(crate) const WIDE_MAX_BINARY_DEPTH: usize = 60;
 
