@@ -68,17 +68,6 @@ pub(crate) fn traverse<K: Kernel, L: Leaves>(
         len: 0,
         spill: Vec::new(),
     };
-    run(kernel, wide, ray, leaves, &mut stack)
-}
-
-#[inline(always)]
-fn run<K: Kernel, L: Leaves>(
-    kernel: K,
-    wide: &Wide,
-    ray: &Ray,
-    leaves: &mut L,
-    stack: &mut Stack,
-) -> u64 {
     let r = NodeRay::new(ray);
     let mut visits = 0;
     let mut dist = [0.0f32; WIDTH];
