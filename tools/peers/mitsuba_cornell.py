@@ -25,6 +25,13 @@ Usage:
   python3 tools/peers/mitsuba_cornell.py --depth 2 --spp 256 --timed 3 \
       --out target/peers/mitsuba_direct_256spp.exr
   python3 tools/peers/mitsuba_cornell.py --check-orientation
+  python3 tools/peers/mitsuba_cornell.py --depth 2 --serve
+
+--serve keeps one process (and its compiled kernels) for a benchmark that
+interleaves Mitsuba with strahl (`cargo bench --bench distributed`): it reads
+lines "SPP SEED OUT.exr" on stdin, renders untimed once the first time it sees
+an SPP (the kernels depend on it), then timed, writes OUT.exr and answers
+"ok WALL CPU" (seconds) on stdout; an empty line or end of input stops it.
 """
 import argparse
 import os
@@ -86,6 +93,28 @@ def check_orientation():
     return 0 if ok else 1
 
 
+def serve(scene):
+    """Render requests "SPP SEED OUT" from stdin, each answered "ok WALL CPU"."""
+    warm = set()
+    print(f"ready mitsuba {mi.__version__} drjit {dr.__version__} "
+          f"threads {dr.thread_count()}", flush=True)
+    for line in sys.stdin:
+        if not line.strip():
+            break
+        spp, seed, out = line.split(maxsplit=2)
+        spp, seed, out = int(spp), int(seed), out.strip()
+        if spp not in warm:
+            render(scene, spp, seed + 1_000_000)
+            warm.add(spp)
+        t0, c0 = time.perf_counter(), time.process_time()
+        img = render(scene, spp, seed)
+        wall, cpu = time.perf_counter() - t0, time.process_time() - c0
+        os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+        mi.Bitmap(img).write(out)
+        print(f"ok {wall:.6f} {cpu:.6f}", flush=True)
+    return 0
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -100,6 +129,8 @@ def main():
                    help="timed renders (seeds seed..seed+timed-1); the last one is written")
     p.add_argument("--out", help="EXR to write")
     p.add_argument("--check-orientation", action="store_true")
+    p.add_argument("--serve", action="store_true",
+                   help="answer render requests on stdin (see the module docs)")
     a = p.parse_args()
 
     mi.set_variant(a.variant)
@@ -109,6 +140,8 @@ def main():
         return check_orientation()
 
     scene = mi.load_dict(scene_dict(a.depth, a.res))
+    if a.serve:
+        return serve(scene)
     for i in range(a.warmup):
         render(scene, a.spp, a.seed + 1000 + i)
     times, img = [], None

@@ -86,14 +86,21 @@ fn light_methods_are_counted() {
     let m = &area["samples"]["light_methods"];
     assert!(m["area"].as_u64().unwrap() > 0, "{area}");
     assert_eq!(m["spherical_rectangle"].as_u64(), Some(0), "{area}");
-    // The default: the box's light is a rectangle, sampled in solid angle (by area only where
-    // a point sees it at grazing angles); diffuse walls under a small light draw no BRDF
-    // samples.
+    // The default: the box's light is a rectangle, sampled by area with the bilinear warp of
+    // the geometry term where it is small (A/h² ≤ 1 sr: most of the box), in solid angle
+    // nearer (the walls' tops), and uniformly by area only where a point sees it at grazing
+    // angles; diffuse walls under a small light draw no BRDF samples.
     let default = stats(&[]);
     let s = &default["samples"];
     let m = &s["light_methods"];
+    let count = |k: &str| m[k].as_u64().unwrap();
     assert!(
-        m["spherical_rectangle"].as_u64().unwrap() > 10 * m["area"].as_u64().unwrap(),
+        count("bilinear_area") > count("spherical_rectangle"),
+        "{default}"
+    );
+    assert!(count("spherical_rectangle") > 0, "{default}");
+    assert!(
+        count("spherical_rectangle") + count("bilinear_area") > 10 * count("area"),
         "{default}"
     );
     assert_eq!(s["brdf"].as_u64(), Some(0), "{default}");

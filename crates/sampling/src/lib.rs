@@ -6,7 +6,9 @@
 //!   pixel coordinates and seeds.
 //! - [`sampler`]: [`PixelSampler`] and [`sample_1d`], independent uniform samples addressed
 //!   by (pixel, sample index, dimension).
-//! - [`pattern`]: [`Pattern`] (grid, random, jittered, Poisson-disk) and [`PixelPattern`],
+//! - [`sobol`]: Owen-scrambled Sobol' points, padded per dimension, addressed by (pixel,
+//!   sample index, dimension).
+//! - [`pattern`]: [`Pattern`] (grid, random, jittered, Poisson-disk, Sobol') and [`PixelPattern`],
 //!   the n film offsets of each pixel; [`strata`] for the stratum grid.
 //! - [`poisson`]: [`PoissonDisk`], toroidal Poisson-disk sets by dart throwing.
 //! - [`warp`]: uniform disk (concentric), cosine and uniform hemisphere, Phong lobe, uniform
@@ -16,9 +18,8 @@
 //! # Determinism
 //!
 //! Every random value is a pure function of its coordinates: the value of dimension d of
-//! sample i of pixel p is the output at position i·2¹⁶ + d of the PCG32 stream selected by
-//! hash(p, seed), reached by jump-ahead; the film offsets of a pixel depend only on (p, seed)
-//! and the [`PixelPattern`]. Nothing depends on the order in which pixels are visited, so an
+//! sample i of pixel p is a hash of (p, i, d, seed), O(1) to compute ([`sampler`]); the film
+//! offsets of a pixel depend only on (p, seed) and the [`PixelPattern`]. Nothing depends on the order in which pixels are visited, so an
 //! image is bit-identical whatever the thread count and tile order.
 //!
 //! # Example
@@ -66,6 +67,7 @@ pub mod pattern;
 pub mod poisson;
 pub mod rng;
 pub mod sampler;
+pub mod sobol;
 pub mod warp;
 
 #[doc(inline)]

@@ -16,6 +16,10 @@
 //!   (within the pixel; points of neighbouring pixels are not coordinated). This is how an
 //!   exact sample count per pixel is obtained from dart throwing, which cannot be stopped at
 //!   a prescribed count for a fixed radius.
+//! - [`Pattern::Sobol`]: the n points of dimension 0 of the padded Owen-scrambled Sobol'
+//!   sampler ([`sobol`](crate::sobol)): a (0, m, 2)-net for n = 2ᵐ, stratified in every
+//!   elementary box of area 1/n at once, not only in the grid's. The distributed tracer
+//!   then draws its other dimensions (lens, time, light, BRDF) from the same sampler.
 //!
 //! The per-pixel randomness comes from a PCG32 stream selected by hash(pixel, seed), so a
 //! pixel's pattern does not depend on which pixels were filled before or by which thread.
@@ -44,13 +48,21 @@ pub enum Pattern {
     Jittered,
     /// A toroidal Poisson-disk set, shifted per pixel.
     PoissonDisk,
+    /// Owen-scrambled Sobol' points (a scrambled (0, m, 2)-net for 2ᵐ samples).
+    Sobol,
 }
 
 impl Pattern {
     /// Every pattern, in declaration order.
-    pub const ALL: [Self; 4] = [Self::Grid, Self::Random, Self::Jittered, Self::PoissonDisk];
+    pub const ALL: [Self; 5] = [
+        Self::Grid,
+        Self::Random,
+        Self::Jittered,
+        Self::PoissonDisk,
+        Self::Sobol,
+    ];
 
-    /// The short name: `"grid"`, `"random"`, `"jitter"` or `"poisson"` (what
+    /// The short name: `"grid"`, `"random"`, `"jitter"`, `"poisson"` or `"sobol"` (what
     /// [`FromStr`] accepts).
     #[must_use]
     pub const fn name(self) -> &'static str {
@@ -59,6 +71,7 @@ impl Pattern {
             Self::Random => "random",
             Self::Jittered => "jitter",
             Self::PoissonDisk => "poisson",
+            Self::Sobol => "sobol",
         }
     }
 }
@@ -87,7 +100,7 @@ impl fmt::Display for ParsePatternError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(
             f,
-            "unknown pixel pattern `{}` (expected grid, random, jitter or poisson)",
+            "unknown pixel pattern `{}` (expected grid, random, jitter, poisson or sobol)",
             self.input
         )
     }
@@ -271,6 +284,12 @@ impl PixelPattern {
                     let (i, j) = (k as u32 % nx, k as u32 / nx);
                     let x = in_stratum(i, nx, rng.next_f32());
                     *o = Vec2::new(x, in_stratum(j, ny, rng.next_f32()));
+                }
+            }
+            Pattern::Sobol => {
+                let s = crate::sobol::SobolPixel::new(pixel, self.samples_per_pixel, self.seed);
+                for (k, o) in out.iter_mut().enumerate() {
+                    *o = s.sample_2d(k as u32, 0);
                 }
             }
             Pattern::PoissonDisk => {

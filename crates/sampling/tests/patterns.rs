@@ -107,7 +107,12 @@ fn every_pattern_lies_in_the_unit_square_and_is_deterministic() {
 
 #[test]
 fn random_patterns_differ_between_pixels() {
-    for pattern in [Pattern::Random, Pattern::Jittered, Pattern::PoissonDisk] {
+    for pattern in [
+        Pattern::Random,
+        Pattern::Jittered,
+        Pattern::PoissonDisk,
+        Pattern::Sobol,
+    ] {
         for n in COUNTS {
             let p = PixelPattern::new(pattern, n, 5);
             for w in PIXELS.windows(2) {
@@ -129,7 +134,12 @@ fn random_patterns_are_uniform_on_average() {
     // Random, jittered and shifted Poisson-disk points are each uniform on [0, 1)². Over 2000
     // pixels × 16 samples, each coordinate's mean is ½ within 4 standard errors,
     // se = √(1/12 / 32000) ≈ 0.0016 (stratification only lowers the variance).
-    for pattern in [Pattern::Random, Pattern::Jittered, Pattern::PoissonDisk] {
+    for pattern in [
+        Pattern::Random,
+        Pattern::Jittered,
+        Pattern::PoissonDisk,
+        Pattern::Sobol,
+    ] {
         let p = PixelPattern::new(pattern, 16, 8);
         let mut out = [Vec2::ZERO; 16];
         let mut sum = glam::DVec2::ZERO;
@@ -201,7 +211,7 @@ fn poisson_pattern_keeps_the_minimum_distance_in_every_pixel() {
 fn pattern_names() {
     assert_eq!(
         Pattern::ALL.map(Pattern::name),
-        ["grid", "random", "jitter", "poisson"]
+        ["grid", "random", "jitter", "poisson", "sobol"]
     );
     for p in Pattern::ALL {
         assert_eq!(p.name().parse::<Pattern>().unwrap(), p);

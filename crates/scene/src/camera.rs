@@ -177,20 +177,29 @@ impl Camera {
     /// shutter interval, see [`Ray::time`]). The direction has unit length.
     #[must_use]
     pub fn ray(&self, film: Vec2, lens: Vec2, time: f32) -> Ray {
+        self.rays().ray(film, lens, time)
+    }
+
+    /// The camera's constants (frame, film scale, lens) computed once, for generating many
+    /// rays: [`CameraRays::ray`] returns exactly what [`Camera::ray`] does.
+    #[must_use]
+    pub fn rays(&self) -> CameraRays {
         let (r, u, w) = self.frame();
         let (width, height) = (self.width() as f32, self.height() as f32);
         let tan = (self.vertical_fov_degrees.to_radians() * 0.5).tan();
-        let sx = (2.0 * film.x / width - 1.0) * tan * (width / height);
-        let sy = (1.0 - 2.0 * film.y / height) * tan;
-        let d = (w + sx * r + sy * u).normalize();
-        if !self.is_thin_lens() {
-            return Ray::new(self.position + time * self.motion, d).with_time(time);
+        CameraRays {
+            r,
+            u,
+            w,
+            width,
+            height,
+            tan,
+            aspect: width / height,
+            position: self.position,
+            motion: self.motion,
+            aperture_radius: self.aperture_radius,
+            focus_distance: self.focus_distance,
         }
-        let eye = self.position + time * self.motion;
-        let focus = eye + d * (self.focus_distance / d.dot(w));
-        let disk = square_to_disk_concentric(lens) * self.aperture_radius;
-        let origin = eye + disk.x * r + disk.y * u;
-        Ray::new(origin, (focus - origin).normalize()).with_time(time)
     }
 
     /// Checks that the camera can form an image: finite vectors, `look_at` away from
@@ -281,5 +290,56 @@ impl Camera {
             )));
         }
         Ok(())
+    }
+}
+/// A [`Camera`]'s constants, computed once by [`Camera::rays`]: the frame, the film-to-screen
+/// size, tan(fov / 2) and the aspect ratio, and the lens. A render makes one and
+/// generates every camera ray from it.
+///
+/// ```
+/// use strahl_scene::Camera;
+/// use glam::{Vec2, Vec3};
+///
+/// let cam = Camera::new(Vec3::new(0.0, 0.0, -5.0), Vec3::ZERO, Vec3::Y, 40.0, 64, 48)
+///     .with_thin_lens(0.2, 5.0);
+/// let rays = cam.rays();
+/// let (film, lens) = (Vec2::new(10.25, 40.5), Vec2::new(0.3, 0.9));
+/// assert_eq!(rays.ray(film, lens, 0.5), cam.ray(film, lens, 0.5));
+/// ```
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct CameraRays {
+    r: Vec3,
+    u: Vec3,
+    w: Vec3,
+    /// W and H in pixels.
+    width: f32,
+    height: f32,
+    /// tan(fov / 2).
+    tan: f32,
+    /// W / H.
+    aspect: f32,
+    position: Vec3,
+    motion: Vec3,
+    aperture_radius: f32,
+    focus_distance: f32,
+}
+
+impl CameraRays {
+    /// The primary ray through film position `film`, lens sample `lens` and shutter sample
+    /// `time`, as [`Camera::ray`].
+    #[must_use]
+    #[inline]
+    pub fn ray(&self, film: Vec2, lens: Vec2, time: f32) -> Ray {
+        let sx = (2.0 * film.x / self.width - 1.0) * self.tan * self.aspect;
+        let sy = (1.0 - 2.0 * film.y / self.height) * self.tan;
+        let d = (self.w + sx * self.r + sy * self.u).normalize();
+        let eye = self.position + time * self.motion;
+        if self.aperture_radius <= 0.0 {
+            return Ray::new(eye, d).with_time(time);
+        }
+        let focus = eye + d * (self.focus_distance / d.dot(self.w));
+        let disk = square_to_disk_concentric(lens) * self.aperture_radius;
+        let origin = eye + disk.x * self.r + disk.y * self.u;
+        Ray::new(origin, (focus - origin).normalize()).with_time(time)
     }
 }

@@ -37,7 +37,7 @@ mod scene;
 pub mod z_test;
 
 #[doc(inline)]
-pub use camera::{Camera, MAX_RESOLUTION};
+pub use camera::{Camera, CameraRays, MAX_RESOLUTION};
 pub use error::SceneError;
 #[doc(inline)]
 pub use film::{Film, FilmTile, TileRect, Tiles};

@@ -134,9 +134,12 @@ impl Distributed {
         } else {
             0
         };
+        let sobol = (self.base.pattern == Pattern::Sobol && self.base.adaptive.is_none())
+            .then_some(self.base.samples_per_pixel);
         let dist = DistSettings {
             light_samples: self.light_samples,
             spp,
+            sobol,
             direct: self.direct,
         };
         self.base

@@ -235,12 +235,15 @@ impl Whitted {
             let next = at.spawn(dir).with_time(ray.time);
             radiance += k * self.trace(view, &next, depth + 1, w, kind, node, cx);
         }
-        let object = view.object_name(hit.primitive).to_string();
+        let object = cx
+            .tree
+            .is_some()
+            .then(|| view.object_name(hit.primitive).to_string());
         self.finish(
             cx,
             node,
             Some(at.point),
-            Some(object),
+            object,
             radiance,
             weight,
             Stop::Hit,

@@ -221,7 +221,7 @@ impl Whitted {
         let camera = view.scene.camera();
         let mut dist = view
             .dist
-            .map(|d| Dist::new(pixel, index, self.seed, d.light_samples, d.spp));
+            .map(|d| Dist::new(pixel, index, self.seed, d.light_samples, d.spp, d.sobol));
         // The lens centre (the concentric map sends (½, ½) to the disk centre) unless sampled.
         let (mut lens, mut time) = (Vec2::splat(0.5), 0.0);
         if let Some(d) = dist.as_mut() {
@@ -234,7 +234,7 @@ impl Whitted {
                 stats.drawn.time += 1;
             }
         }
-        let ray: Ray = camera.ray(film, lens, time);
+        let ray: Ray = view.camera.ray(film, lens, time);
         stats.rays.primary += 1;
         stats.samples += 1;
         let mut cx = Trace {

@@ -1,9 +1,16 @@
-//! The distributed tracer's random numbers for one pixel sample, stratified across the pixel's
-//! samples where that pays; documented on the public
-//! [`Distributed::stratified`](crate::Distributed::stratified).
+//! The distributed tracer's random numbers for one pixel sample: independent values,
+//! stratified across the pixel's samples where that pays (documented on the public
+//! [`Distributed::stratified`](crate::Distributed::stratified)), or the padded Sobol'
+//! sampler's with [`Pattern::Sobol`](strahl_sampling::Pattern::Sobol).
+//!
+//! Sobol' dimensions: 0 the film position (the pattern's), 1 the lens, 2 the time, then one
+//! per 2-D draw of the recursion (glossy bounces) and two per estimator (its points and its
+//! 1-D choices), in the order the recursion asks for them. The K samples of an estimator
+//! in pixel sample i are points i·K + k of one dimension's spp·K points.
 
 use glam::{UVec2, Vec2};
 use strahl_sampling::hash::hash4;
+use strahl_sampling::sobol::{SobolPixel, permutation_element};
 use strahl_sampling::{PixelSampler, strata};
 
 /// The permutations' tags: light samples, BRDF samples.
@@ -17,6 +24,11 @@ pub(crate) struct Dist {
     index: u32,
     seed: u64,
     sampler: Option<PixelSampler>,
+    /// The pixel's padded Sobol' sampler, if it is used.
+    sobol: Option<SobolPixel>,
+    /// The next Sobol' dimension, and the current estimator's two.
+    next_dimension: u32,
+    estimator: (u32, u32),
     /// Samples per shading point of each estimator (light samples per emitter, BRDF
     /// samples).
     pub(crate) light_samples: u32,
@@ -29,12 +41,22 @@ pub(crate) struct Dist {
 }
 
 impl Dist {
-    pub(crate) fn new(pixel: UVec2, index: u32, seed: u64, light_samples: u32, spp: u32) -> Self {
+    pub(crate) fn new(
+        pixel: UVec2,
+        index: u32,
+        seed: u64,
+        light_samples: u32,
+        spp: u32,
+        sobol: Option<u32>,
+    ) -> Self {
         Self {
             pixel,
             index,
             seed,
             sampler: None,
+            sobol: sobol.map(|n| SobolPixel::new(pixel, n, seed)),
+            next_dimension: 3,
+            estimator: (0, 0),
             light_samples,
             spp,
             slot: 0,
@@ -51,8 +73,11 @@ impl Dist {
         })
     }
 
-    /// The lens point (dimensions 0 and 1).
+    /// The lens point (dimensions 0 and 1; Sobol' dimension 1).
     pub(crate) fn lens(&mut self) -> Vec2 {
+        if let Some(s) = self.sobol {
+            return s.sample_2d(self.index, 1);
+        }
         let s = self.sampler();
         let keep = s.dimension();
         s.start_dimension(0);
@@ -63,6 +88,9 @@ impl Dist {
 
     /// The shutter instant (dimension 2).
     pub(crate) fn time(&mut self) -> f32 {
+        if let Some(s) = self.sobol {
+            return s.sample_1d(self.index, 2);
+        }
         let s = self.sampler();
         let keep = s.dimension();
         s.start_dimension(2);
@@ -73,13 +101,44 @@ impl Dist {
 
     /// The next 2-D point of the recursion's dimensions.
     pub(crate) fn next_2d(&mut self) -> Vec2 {
+        if let Some(s) = self.sobol {
+            let d = self.next_dimension;
+            self.next_dimension += 1;
+            return s.sample_2d(self.index, d);
+        }
         self.sampler().next_2d()
+    }
+
+    /// [`Dist::stratified`] from the pixel's Sobol' sampler `s`: the estimator's K samples
+    /// are points i·K + k of the pixel's spp·K.
+    fn sobol_estimator(&mut self, s: SobolPixel, k: u32, choice: bool) -> (f32, Vec2) {
+        if k == 0 {
+            self.estimator = (self.next_dimension, self.next_dimension + 1);
+            self.next_dimension += 2;
+        }
+        let big_k = self.light_samples;
+        let j = self.index * big_k + k;
+        let s = if big_k == 1 {
+            s
+        } else {
+            SobolPixel::new(self.pixel, s.points() * big_k, self.seed)
+        };
+        let point = s.sample_2d(j, self.estimator.0);
+        let one = if choice {
+            s.sample_1d(j, self.estimator.1)
+        } else {
+            0.0
+        };
+        (one, point)
     }
 
     /// The 1-D and 2-D numbers of sample `k` of a `light_samples`-sample estimator at a hit
     /// of depth `depth` (see [`Distributed::stratified`](crate::Distributed::stratified)); `tag` tells estimators apart. Without `choice`,
     /// no 1-D number is drawn (0 is returned).
     fn stratified(&mut self, k: u32, depth: u32, tag: u64, choice: bool) -> (f32, Vec2) {
+        if let Some(s) = self.sobol {
+            return self.sobol_estimator(s, k, choice);
+        }
         let big_k = self.light_samples;
         let jitter = self.next_2d();
         let jitter_1d = if choice {
@@ -99,7 +158,7 @@ impl Dist {
                 me.seed,
                 t + 2 * u64::from(me.slot),
             ) as u32;
-            permute(me.index, me.spp, salt) * big_k + k
+            permutation_element(me.index, me.spp, salt) * big_k + k
         };
         let top = 1.0 - f32::EPSILON / 2.0;
         if self.grid.0 != n {
@@ -136,61 +195,6 @@ impl Dist {
     pub(crate) fn next_slot(&mut self, depth: u32) {
         if depth == 0 {
             self.slot += 1;
-        }
-    }
-}
-
-/// A pseudo-random permutation of `0..n` applied to `i`, selected by `salt`: Kensler's
-/// hash-based permutation ("Correlated Multi-Jittered Sampling", Pixar 2013, §3), by cycle
-/// walking over the next power of two.
-fn permute(mut i: u32, n: u32, salt: u32) -> u32 {
-    let p = salt;
-    let mut w = n.wrapping_sub(1);
-    w |= w >> 1;
-    w |= w >> 2;
-    w |= w >> 4;
-    w |= w >> 8;
-    w |= w >> 16;
-    loop {
-        i ^= p;
-        i = i.wrapping_mul(0xe170_893d);
-        i ^= p >> 16;
-        i ^= (i & w) >> 4;
-        i ^= p >> 8;
-        i = i.wrapping_mul(0x0929_eb3f);
-        i ^= p >> 23;
-        i ^= (i & w) >> 1;
-        i = i.wrapping_mul(1 | (p >> 27));
-        i = i.wrapping_mul(0x6935_fa69);
-        i ^= (i & w) >> 11;
-        i = i.wrapping_mul(0x74dc_b303);
-        i ^= (i & w) >> 2;
-        i = i.wrapping_mul(0x9e50_1cc3);
-        i ^= (i & w) >> 2;
-        i = i.wrapping_mul(0xc860_a3df);
-        i &= w;
-        i ^= i >> 5;
-        if i < n {
-            return (i.wrapping_add(p)) % n;
-        }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::permute;
-
-    #[test]
-    fn permute_is_a_permutation() {
-        for n in [1u32, 2, 3, 7, 16, 100, 256, 1000] {
-            for salt in [0u32, 1, 0xdead_beef, 12345] {
-                let mut seen = vec![false; n as usize];
-                for i in 0..n {
-                    let j = permute(i, n, salt) as usize;
-                    assert!(!seen[j], "n {n} salt {salt}: {j} twice");
-                    seen[j] = true;
-                }
-            }
         }
     }
 }

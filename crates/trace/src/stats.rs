@@ -41,6 +41,10 @@ pub struct LightMethods {
     pub sphere_cone: u64,
     /// Uniform in area (by choice, or where the solid angle is too small for the f32 maps).
     pub area: u64,
+    /// A rectangle by area, warped by the bilinear interpolation of the geometry term at its
+    /// corners (a small or distant light with
+    /// [`EmitterSampling::Projected`](crate::EmitterSampling::Projected)).
+    pub bilinear_area: u64,
     /// From the receiver's cosine lobe (where the light fills nearly the whole hemisphere).
     pub cosine: u64,
 }
@@ -51,6 +55,7 @@ impl AddAssign for LightMethods {
         self.spherical_rectangle += o.spherical_rectangle;
         self.sphere_cone += o.sphere_cone;
         self.area += o.area;
+        self.bilinear_area += o.bilinear_area;
         self.cosine += o.cosine;
     }
 }
@@ -141,7 +146,7 @@ impl RenderStats {
     /// The statistics as a JSON object: `wall_seconds`, `pixel_samples`, `rays` {`primary`,
     /// `shadow`, `reflection`, `refraction`, `total`}, `stops` {`no_hit`, `max_depth`,
     /// `min_weight`} and `samples` {`lens`, `time`, `light`, `no_light`, `light_methods`
-    /// {`spherical_triangle`, `spherical_rectangle`, `sphere_cone`, `area`, `cosine`},
+    /// {`spherical_triangle`, `spherical_rectangle`, `sphere_cone`, `area`, `bilinear_area`, `cosine`},
     /// `brdf`, `mis_weighted`, `dropped`, `gloss`}, and `unlit` (`null`, `"no_light"` or
     /// `"point_lights_only"`).
     #[must_use]
@@ -149,7 +154,7 @@ impl RenderStats {
         let d = &self.drawn;
         let m = &d.light_methods;
         format!(
-            "{{\"wall_seconds\": {}, \"pixel_samples\": {}, \"rays\": {{\"primary\": {}, \"shadow\": {}, \"reflection\": {}, \"refraction\": {}, \"total\": {}}}, \"stops\": {{\"no_hit\": {}, \"max_depth\": {}, \"min_weight\": {}}}, \"samples\": {{\"lens\": {}, \"time\": {}, \"light\": {}, \"no_light\": {}, \"light_methods\": {{\"spherical_triangle\": {}, \"spherical_rectangle\": {}, \"sphere_cone\": {}, \"area\": {}, \"cosine\": {}}}, \"brdf\": {}, \"mis_weighted\": {}, \"dropped\": {}, \"gloss\": {}}}, \"unlit\": {}}}",
+            "{{\"wall_seconds\": {}, \"pixel_samples\": {}, \"rays\": {{\"primary\": {}, \"shadow\": {}, \"reflection\": {}, \"refraction\": {}, \"total\": {}}}, \"stops\": {{\"no_hit\": {}, \"max_depth\": {}, \"min_weight\": {}}}, \"samples\": {{\"lens\": {}, \"time\": {}, \"light\": {}, \"no_light\": {}, \"light_methods\": {{\"spherical_triangle\": {}, \"spherical_rectangle\": {}, \"sphere_cone\": {}, \"area\": {}, \"bilinear_area\": {}, \"cosine\": {}}}, \"brdf\": {}, \"mis_weighted\": {}, \"dropped\": {}, \"gloss\": {}}}, \"unlit\": {}}}",
             self.wall_seconds,
             self.samples,
             self.rays.primary,
@@ -168,6 +173,7 @@ impl RenderStats {
             m.spherical_rectangle,
             m.sphere_cone,
             m.area,
+            m.bilinear_area,
             m.cosine,
             d.brdf,
             d.mis_weighted,

@@ -3,7 +3,7 @@
 
 use glam::Vec3;
 use strahl_geometry::{Intersect, Primitive};
-use strahl_scene::{Material, PointSource, Scene};
+use strahl_scene::{CameraRays, Material, PointSource, Scene};
 
 use crate::light::{DirectLight, Lights};
 
@@ -14,6 +14,8 @@ pub(crate) struct DistSettings {
     pub(crate) light_samples: u32,
     /// The samples per pixel to stratify across (0: none).
     pub(crate) spp: u32,
+    /// The padded Sobol' sampler's points per pixel, if it draws every dimension.
+    pub(crate) sobol: Option<u32>,
     pub(crate) direct: DirectLight,
 }
 
@@ -21,6 +23,8 @@ pub(crate) struct DistSettings {
 pub(crate) struct View<'a> {
     pub(crate) scene: &'a Scene,
     pub(crate) geometry: &'a dyn Intersect,
+    /// The camera's constants.
+    pub(crate) camera: CameraRays,
     pub(crate) primitives: Vec<Primitive>,
     pub(crate) owner: Vec<u32>,
     /// Every light as a point (Whitted's; the distributed tracer samples the emitters instead).
@@ -57,6 +61,7 @@ impl<'a> View<'a> {
         Self {
             scene,
             geometry,
+            camera: scene.camera().rays(),
             primitives,
             owner,
             lights,

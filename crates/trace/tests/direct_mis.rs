@@ -123,15 +123,18 @@ fn glossy_floor_under_a_closed_emitting_box_is_ks_cos_tau() {
 /// A Phong-and-diffuse floor under a large square light (`presets::glossy_floor`, 24 × 16),
 /// partly covered: the three strategies are independent estimators of the same image
 /// (independent seeds and film positions, so each film's variance of the mean is valid), at
-/// 1024 spp. Light samples and MIS pass each other's per-pixel z-test (α = 0.01 over all
-/// pixels, Bonferroni; at 256 spp the light samples of the n = 300 lobe were still too skewed
-/// for it, one |z| of 4.8). BRDF samples alone find this light rarely from the far floor (many
+/// 1024 spp (4096 for n = 300). Light samples and MIS pass each other's per-pixel z-test
+/// (α = 0.01 over all pixels, Bonferroni). The light samples of the n = 300 lobe are skewed
+/// (rare large values where the lobe meets the light), so the z statistic's tails are
+/// heavier than the normal's at low counts: one |z| of 4.8 at 256 spp with the first sample
+/// streams, and 4.88 at 1024 with the counter-hash streams of 2026-12; at 4096 the
+/// central limit theorem holds well enough for the test's α. BRDF samples alone find this light rarely from the far floor (many
 /// zeros and a few large values, and their per-pixel variance estimate is unreliable; at
 /// 32768 spp they agree with the others to 1–3 % per pixel), so for them the image means are
 /// compared, per channel, within 4 standard errors (a sum over 384 independent pixels).
 #[test]
 fn strategies_agree_under_a_large_light() {
-    for n in [10.0f32, 300.0] {
+    for (n, spp) in [(10.0f32, 1024), (300.0, 4096)] {
         let scene = {
             let s = strahl_scene::presets::glossy_floor(n);
             let camera = s.camera().with_resolution(24, 16);
@@ -139,7 +142,7 @@ fn strategies_agree_under_a_large_light() {
         };
         let geo = geometry(&scene);
         let render = |s, seed| {
-            let f = tracer(s, 1024, seed).render(&scene, &geo).film;
+            let f = tracer(s, spp, seed).render(&scene, &geo).film;
             (f.to_image(), f.to_variance_of_mean_image())
         };
         let mean = |img: &strahl_scene::Image| {

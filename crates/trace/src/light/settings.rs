@@ -81,6 +81,12 @@ pub enum LightSelection {
 ///   [`EmitterSampling::Projected`] u is first warped by the bilinear interpolation of the
 ///   receiver's cosines toward the square's corners' images, p = bilinear(u)/Ω, so that a
 ///   diffuse receiver's estimate f L_e cos θ/p is nearly constant;
+/// - **bilinear area** (rectangles with [`EmitterSampling::Projected`] whose solid angle
+///   bound A/h² is at most 1 sr, h the distance to the light's plane): y = c + s e₀ + t e₁
+///   with (s, t) drawn from the bilinear interpolation of the geometry term
+///   G = cos θ_x cos θ_y / r² at the four corners (floored at 1 % of the largest),
+///   p = bilinear(s, t) r²/(A |cos θ_y|): for a small or distant light G is nearly bilinear,
+///   the estimate as flat as the spherical map's, and no inverse trigonometry is needed;
 /// - **area** (where the spherical map's f32 error is too large, Ω below the map's
 ///   `MIN_SOLID_ANGLE`, or with [`EmitterSampling::Area`]): y uniform on the surface,
 ///   p = r²/(A |cos θ_y|);
@@ -103,7 +109,9 @@ pub enum EmitterSampling {
     SolidAngle,
     /// As `SolidAngle`, with the square first warped by the bilinear interpolation of the
     /// receiver's cosine toward the corners (pbrt-v4): a diffuse receiver under a uniform
-    /// light is then nearly noise-free.
+    /// light is then nearly noise-free. A rectangle of solid angle bound A/h² ≤ 1 sr is
+    /// sampled by area with the bilinear interpolation of the whole geometry term instead,
+    /// as flat and cheaper.
     #[default]
     Projected,
 }
@@ -182,10 +190,11 @@ pub enum EmitterSampling {
 ///   };
 ///   let old = Distributed { direct: plain, ..Distributed::default() }.render(&scene, &geometry);
 ///   let new = Distributed::default().render(&scene, &geometry);
-///   // The box's light is one rectangle, sampled by its spherical rectangle except from points
-///   // that see it at grazing angles (less than 2·10⁻³ sr: by area).
+///   // The box's light is one rectangle: from most points small (A/h² ≤ 1 sr) and sampled by
+///   // area with the bilinear warp of the geometry term, from nearer ones by its spherical
+///   // rectangle, and by area alone only at grazing angles (less than 2·10⁻³ sr).
 ///   let m = new.stats.drawn.light_methods;
-///   assert!(m.spherical_rectangle > 10 * m.area);
+///   assert!(m.bilinear_area + m.spherical_rectangle > 10 * m.area);
 ///   assert_eq!(old.stats.drawn.light_methods.spherical_rectangle, 0);
 ///   ```
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]

@@ -288,7 +288,7 @@ fn estimate(
     let mut stats = RenderStats::default();
     let mut values = Vec::new();
     for i in 0..samples {
-        let mut dist = Dist::new(glam::UVec2::new(i, 3), 0, 11, 1, 0);
+        let mut dist = Dist::new(glam::UVec2::new(i, 3), 0, 11, 1, 0, None);
         let s = Shading {
             at: &at,
             normal: n,

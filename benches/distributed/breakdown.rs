@@ -1,0 +1,182 @@
+//! Where a pixel sample's time goes: nanoseconds per sample by stage, on the Cornell box
+//! (256 × 256, `DIST_BENCH_BREAKDOWN_SPP` spp, default 64), for each setting, 1 and 2
+//! threads.
+//!
+//! The render is timed whole; the stages whose code is public are then timed alone on the
+//! same work, and what is left is the tracer's own (shading, direct-light sampling and the
+//! recursion's bookkeeping):
+//!
+//! - **camera**: the film offsets of every pixel and its camera rays;
+//! - **sampler**: the numbers the tracer draws per sample (its counts of light, BRDF and
+//!   glossy samples, two dimensions each);
+//! - **closest** and **shadow**: the rays the render traced (recorded by a wrapper around
+//!   the BVH in a first render), traced again alone;
+//! - **film**: adding every sample to the tiles;
+//! - **rest**: the render's time minus the above.
+//!
+//! Each stage is the median of 5 runs; ns per sample = seconds × threads / samples (CPU time
+//! per sample, so that 1 and 2 threads compare).
+
+use std::fmt::Write as _;
+use std::sync::Mutex;
+use std::time::Instant;
+
+use rayon::prelude::*;
+use strahl::bvh::Accelerator;
+use strahl::geometry::{Hit, Intersect, Ray};
+use strahl::glam::{UVec2, Vec2, Vec3};
+use strahl::sampling::PixelPattern;
+use strahl::scene::{FilmTile, Scene, TileRect};
+use strahl::trace::Distributed;
+
+use crate::{at, median, settings, with_size};
+
+/// The BVH, recording every ray it is asked about.
+struct Recorder<'a> {
+    inner: &'a Accelerator,
+    closest: Mutex<Vec<Ray>>,
+    shadow: Mutex<Vec<Ray>>,
+}
+
+impl Intersect for Recorder<'_> {
+    fn intersect(&self, ray: &Ray) -> Option<Hit> {
+        self.closest.lock().expect("not poisoned").push(*ray);
+        self.inner.intersect(ray)
+    }
+    fn occluded(&self, ray: &Ray) -> bool {
+        self.shadow.lock().expect("not poisoned").push(*ray);
+        self.inner.occluded(ray)
+    }
+}
+
+fn time5(mut f: impl FnMut()) -> f64 {
+    median(
+        (0..5)
+            .map(|_| {
+                let s = Instant::now();
+                f();
+                s.elapsed().as_secs_f64()
+            })
+            .collect(),
+    )
+}
+
+/// The stages' seconds for one setting on `threads` threads.
+fn stages(scene: &Scene, geometry: &Accelerator, d: Distributed, threads: usize) -> Vec<f64> {
+    let cam = scene.camera();
+    let (w, h) = (cam.width(), cam.height());
+    let spp = d.base.samples_per_pixel;
+    let recorder = Recorder {
+        inner: geometry,
+        closest: Mutex::new(Vec::new()),
+        shadow: Mutex::new(Vec::new()),
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .expect("a thread pool");
+    let recorded = pool.install(|| d.render(scene, &recorder));
+    let (closest, shadow) = (
+        recorder.closest.into_inner().expect("not poisoned"),
+        recorder.shadow.into_inner().expect("not poisoned"),
+    );
+    let samples = recorded.stats.samples;
+    let drawn = recorded.stats.drawn;
+    let dims_per_sample =
+        (2 * (drawn.light + drawn.brdf + drawn.gloss + drawn.lens) + drawn.time) / samples.max(1);
+    let pattern = PixelPattern::new(d.base.pattern, spp, d.base.seed);
+    pool.install(|| {
+        let total = time5(|| {
+            std::hint::black_box(d.render(scene, geometry));
+        });
+        let camera = time5(|| {
+            (0..h).into_par_iter().for_each(|y| {
+                let mut offsets = vec![Vec2::ZERO; spp as usize];
+                for x in 0..w {
+                    pattern.fill(UVec2::new(x, y), &mut offsets);
+                    for o in &offsets {
+                        let film = Vec2::new(x as f32, y as f32) + *o;
+                        std::hint::black_box(cam.ray(film, Vec2::splat(0.5), 0.0));
+                    }
+                }
+            });
+        });
+        let sampler = time5(|| {
+            (0..h).into_par_iter().for_each(|y| {
+                for x in 0..w {
+                    for k in 0..spp {
+                        let mut s =
+                            strahl::sampling::PixelSampler::new(UVec2::new(x, y), k, d.base.seed);
+                        s.start_dimension(3);
+                        for _ in 0..dims_per_sample {
+                            std::hint::black_box(s.next_1d());
+                        }
+                    }
+                }
+            });
+        });
+        let trace = |rays: &[Ray], shadow: bool| {
+            time5(|| {
+                rays.par_chunks(4096).for_each(|c| {
+                    for r in c {
+                        if shadow {
+                            std::hint::black_box(geometry.occluded(r));
+                        } else {
+                            std::hint::black_box(geometry.intersect(r));
+                        }
+                    }
+                });
+            })
+        };
+        let (tc, ts) = (trace(&closest, false), trace(&shadow, true));
+        let film = time5(|| {
+            let rects: Vec<TileRect> = strahl::scene::Film::new(w, h)
+                .tiles(d.base.tile_size)
+                .collect();
+            rects.par_iter().for_each(|r| {
+                let mut t = FilmTile::new(*r);
+                for y in r.y0..r.y0 + r.height {
+                    for x in r.x0..r.x0 + r.width {
+                        for k in 0..spp {
+                            t.add_sample(x, y, Vec3::splat(k as f32));
+                        }
+                    }
+                }
+                std::hint::black_box(t);
+            });
+        });
+        let parts = [camera, sampler, tc, ts, film];
+        let rest = total - parts.iter().sum::<f64>();
+        let scale = threads as f64 * 1e9 / samples as f64;
+        let mut v = vec![total * scale];
+        v.extend(parts.iter().map(|p| p * scale));
+        v.push(rest * scale);
+        v.push(closest.len() as f64 / samples as f64);
+        v.push(shadow.len() as f64 / samples as f64);
+        v
+    })
+}
+
+pub(crate) fn run() {
+    let scene = with_size(&strahl::scene::presets::cornell_box(), 256);
+    let geometry = strahl::geometry_of(&scene);
+    let spp = crate::env_list("DIST_BENCH_BREAKDOWN_SPP", &[64])[0];
+    let mut md = format!(
+        "## Per-sample cost by stage\n\nCornell box 256×256, {spp} spp; ns of CPU per pixel \
+         sample (seconds × threads / samples), medians of 5\n\n\
+         | setting | threads | total | camera | sampler | closest | shadow | film | rest \
+         | closest rays / sample | shadow rays / sample |\n\
+         | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n"
+    );
+    for (name, d) in settings() {
+        for threads in [1, 2] {
+            let v = stages(&scene, &geometry, at(d, spp, 0), threads);
+            write!(md, "| {name} | {threads} |").expect("a String");
+            for x in &v[..7] {
+                write!(md, " {x:.0} |").expect("a String");
+            }
+            writeln!(md, " {:.3} | {:.3} |", v[7], v[8]).expect("a String");
+        }
+    }
+    println!("{md}");
+}

@@ -1,0 +1,215 @@
+//! The distributed tracer: run time against error side by side with Mitsuba 3, where the
+//! time per sample goes, what it costs when a scene needs none of its dimensions, and its
+//! samplers on the glossy and depth-of-field scenes.
+//!
+//! `cargo bench --bench distributed [-- SECTION…]`, sections (all by default):
+//!
+//! - `mitsuba`: the shared Cornell box, direct light, 256 × 256, against Mitsuba 3's converged
+//!   reference `target/peers/mitsuba_direct_ref.exr` (`tools/peers/README.md`; the light's
+//!   pixels left out): for 16, 64, 256 and 1024 spp (`DIST_BENCH_SPP=16,64` to choose), each
+//!   strahl setting and Mitsuba (`path`, `max_depth 2`, `multijitter`, 2 threads, warmed up)
+//!   rendered in turn, `DIST_BENCH_ROUNDS` rounds (default 3) with seeds 0, 1, …: median
+//!   seconds, RMSE from the mean MSE over the rounds, MSE × s, and R = (MSE·t) strahl /
+//!   (MSE·t) Mitsuba. CSV: `target/bench/distributed_mitsuba.csv`.
+//! - `breakdown`: nanoseconds per pixel sample by stage, 1 and 2 threads (see
+//!   [`breakdown`]).
+//! - `scenes`: the glossy floor and the depth-of-field box, each strahl setting against a
+//!   reference of its own (two independent halves): MSE × s per setting.
+//! - `overhead`: the Cornell box with a point light (no distributed dimension), `Whitted`
+//!   against `Distributed` (bit-identical images), medians of 11 interleaved runs.
+
+mod breakdown;
+mod mitsuba;
+mod scenes;
+
+use std::fmt::Write as _;
+use std::time::Instant;
+
+use strahl::glam::Vec3;
+use strahl::sampling::Pattern;
+use strahl::scene::{Comparison, Image, Light, Scene};
+use strahl::trace::{Distributed, SampleCounts, Whitted};
+
+pub(crate) fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+pub(crate) fn with_size(scene: &Scene, size: u32) -> Scene {
+    let camera = scene.camera().with_resolution(size, size);
+    scene.clone().with_camera(camera).expect("a valid camera")
+}
+
+/// The settings compared: (name, settings at 1 spp; the spp and seed are set per run).
+pub(crate) fn settings() -> Vec<(&'static str, Distributed)> {
+    let d = Distributed::default();
+    let jitter = Distributed {
+        base: Whitted {
+            pattern: Pattern::Jittered,
+            ..d.base
+        },
+        ..d
+    };
+    vec![("default", d), ("jitter", jitter)]
+}
+
+/// `d` at `spp` samples per pixel with `seed`.
+pub(crate) fn at(d: Distributed, spp: u32, seed: u64) -> Distributed {
+    Distributed {
+        base: Whitted {
+            samples_per_pixel: spp,
+            seed,
+            ..d.base
+        },
+        ..d
+    }
+}
+
+fn overhead() {
+    let scene = strahl::scene::presets::cornell_box()
+        .to_builder()
+        .retain_objects(|o| o.name != "light")
+        .light(Light::point(
+            Vec3::new(278.0, 540.0, 280.0),
+            Vec3::new(3.0e5, 2.5e5, 2.0e5),
+        ))
+        .build()
+        .expect("a valid scene");
+    let scene = with_size(&scene, 128);
+    let geometry = strahl::geometry_of(&scene);
+    let w = Whitted {
+        samples_per_pixel: 4,
+        pattern: Pattern::Jittered,
+        ..Whitted::default()
+    };
+    let d = Distributed {
+        base: w,
+        light_samples: 1,
+        stratified: true,
+        ..Distributed::default()
+    };
+    // Warm up, and check that the two agree.
+    let (a, b) = (w.render(&scene, &geometry), d.render(&scene, &geometry));
+    assert!(a.film == b.film, "Distributed differs from Whitted");
+    assert_eq!(b.stats.drawn, SampleCounts::default());
+    let (mut tw, mut td) = (Vec::new(), Vec::new());
+    for _ in 0..11 {
+        let s = Instant::now();
+        std::hint::black_box(w.render(&scene, &geometry));
+        tw.push(s.elapsed().as_secs_f64());
+        let s = Instant::now();
+        std::hint::black_box(d.render(&scene, &geometry));
+        td.push(s.elapsed().as_secs_f64());
+    }
+    let (mw, md) = (median(tw), median(td));
+    println!(
+        "## Overhead without distributed features\n\nCornell box, point light, 128×128, 4 spp, \
+         bit-identical images: Whitted {:.2} ms, Distributed {:.2} ms, ratio {:.3} \
+         (medians of 11 interleaved runs)\n",
+        mw * 1e3,
+        md * 1e3,
+        md / mw
+    );
+}
+
+/// The MSE of `image` against `reference` with the `masked` pixels left out.
+pub(crate) fn mse(image: &Image, reference: &Image, masked: &[bool]) -> f64 {
+    Comparison::new(image, reference)
+        .and_then(|c| c.excluding(masked))
+        .expect("same size")
+        .mse()
+}
+
+fn env_list(name: &str, default: &[u32]) -> Vec<u32> {
+    std::env::var(name).map_or_else(
+        |_| default.to_vec(),
+        |s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect(),
+    )
+}
+
+fn versus_mitsuba() {
+    const SIZE: u32 = 256;
+    let peers = concat!(env!("CARGO_MANIFEST_DIR"), "/target/peers");
+    let ref_path = format!("{peers}/mitsuba_direct_ref.exr");
+    let Ok(reference) = strahl::io::image::read_exr(&ref_path) else {
+        println!(
+            "Mitsuba 3: {ref_path} not found (tools/peers/README.md makes it); comparison \
+             skipped."
+        );
+        return;
+    };
+    let Some(mut mitsuba) = mitsuba::Mitsuba::start() else {
+        return;
+    };
+    let scene = with_size(&strahl::scene::presets::cornell_box(), SIZE);
+    let geometry = strahl::geometry_of(&scene);
+    let masked = strahl::area_light_pixels(&scene);
+    let kept = masked.iter().filter(|m| !**m).count();
+    let rounds = env_list("DIST_BENCH_ROUNDS", &[3])[0].max(1);
+    let settings = settings();
+    let mut md = format!(
+        "## Against Mitsuba 3\n\nCornell box, direct light, {SIZE}×{SIZE}, RMSE over {kept} \
+         pixels (the light's left out) against Mitsuba's converged reference (its own RMSE \
+         ≈ 2.1e-5); {} rayon threads; {}; {rounds} interleaved rounds, median seconds, MSE \
+         averaged over the rounds; R = MSE·t / Mitsuba's\n\n\
+         | spp | renderer | seconds | RMSE | MSE × s | R |\n| ---: | --- | ---: | ---: | ---: | ---: |\n",
+        rayon::current_num_threads(),
+        mitsuba.banner,
+    );
+    let mut csv = String::from("spp,renderer,seconds,rmse,mse_seconds,r\n");
+    for spp in env_list("DIST_BENCH_SPP", &[16, 64, 256, 1024]) {
+        let n = settings.len() + 1;
+        let (mut secs, mut mses) = (vec![Vec::new(); n], vec![0.0; n]);
+        for round in 0..rounds {
+            let seed = u64::from(round);
+            for (i, (_, d)) in settings.iter().enumerate() {
+                let s = Instant::now();
+                let r = at(*d, spp, seed).render(&scene, &geometry);
+                secs[i].push(s.elapsed().as_secs_f64());
+                mses[i] += mse(&r.film.to_image(), &reference, &masked) / f64::from(rounds);
+            }
+            let (image, wall) = mitsuba.render(spp, seed);
+            secs[n - 1].push(wall);
+            mses[n - 1] += mse(&image, &reference, &masked) / f64::from(rounds);
+        }
+        let t: Vec<f64> = secs.into_iter().map(median).collect();
+        let theirs = mses[n - 1] * t[n - 1];
+        let names = settings.iter().map(|(s, _)| *s).chain(["Mitsuba 3"]);
+        for (i, name) in names.enumerate() {
+            let (rmse, mt) = (mses[i].sqrt(), mses[i] * t[i]);
+            let r = mt / theirs;
+            writeln!(
+                md,
+                "| {spp} | {name} | {:.3} | {rmse:.4e} | {mt:.3e} | {r:.2} |",
+                t[i]
+            )
+            .expect("a String");
+            writeln!(csv, "{spp},{name},{:.6},{rmse:.6e},{mt:.6e},{r:.4}", t[i]).expect("a String");
+        }
+        eprintln!("mitsuba section: {spp} spp done");
+    }
+    println!("{md}");
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
+    std::fs::create_dir_all(dir).expect("create target/bench");
+    std::fs::write(format!("{dir}/distributed_mitsuba.csv"), csv).expect("write the CSV");
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    let on = |s: &str| args.is_empty() || args.iter().any(|a| a == s);
+    if on("mitsuba") {
+        versus_mitsuba();
+    }
+    if on("breakdown") {
+        breakdown::run();
+    }
+    if on("scenes") {
+        scenes::run();
+    }
+    if on("overhead") {
+        overhead();
+    }
+}
