@@ -8,7 +8,8 @@
 //!
 //! - **camera**: the film offsets of every pixel and its camera rays;
 //! - **sampler**: the numbers the tracer draws per sample (its counts of light, BRDF and
-//!   glossy samples, two dimensions each);
+//!   glossy samples, two dimensions each), from the independent sampler or, with
+//!   [`Pattern::Sobol`], the padded Sobol' one;
 //! - **closest** and **shadow**: the rays the render traced (recorded by a wrapper around
 //!   the BVH in a first render), traced again alone;
 //! - **film**: adding every sample to the tiles;
@@ -25,7 +26,8 @@ use rayon::prelude::*;
 use strahl::bvh::Accelerator;
 use strahl::geometry::{Hit, Intersect, Ray};
 use strahl::glam::{UVec2, Vec2, Vec3};
-use strahl::sampling::PixelPattern;
+use strahl::sampling::sobol::SobolPixel;
+use strahl::sampling::{Pattern, PixelPattern, PixelSampler};
 use strahl::scene::{FilmTile, Scene, TileRect};
 use strahl::trace::Distributed;
 
@@ -89,6 +91,7 @@ fn stages(scene: &Scene, geometry: &Accelerator, d: Distributed, threads: usize)
         let total = time5(|| {
             std::hint::black_box(d.render(scene, geometry));
         });
+        let rays = cam.rays();
         let camera = time5(|| {
             (0..h).into_par_iter().for_each(|y| {
                 let mut offsets = vec![Vec2::ZERO; spp as usize];
@@ -96,20 +99,29 @@ fn stages(scene: &Scene, geometry: &Accelerator, d: Distributed, threads: usize)
                     pattern.fill(UVec2::new(x, y), &mut offsets);
                     for o in &offsets {
                         let film = Vec2::new(x as f32, y as f32) + *o;
-                        std::hint::black_box(cam.ray(film, Vec2::splat(0.5), 0.0));
+                        std::hint::black_box(rays.ray(film, Vec2::splat(0.5), 0.0));
                     }
                 }
             });
         });
+        let sobol = d.base.pattern == Pattern::Sobol;
+        let pairs = (dims_per_sample / 2) as u32;
         let sampler = time5(|| {
             (0..h).into_par_iter().for_each(|y| {
                 for x in 0..w {
+                    let p = UVec2::new(x, y);
                     for k in 0..spp {
-                        let mut s =
-                            strahl::sampling::PixelSampler::new(UVec2::new(x, y), k, d.base.seed);
-                        s.start_dimension(3);
-                        for _ in 0..dims_per_sample {
-                            std::hint::black_box(s.next_1d());
+                        if sobol {
+                            let s = SobolPixel::new(p, spp * d.light_samples, d.base.seed);
+                            for j in 0..pairs {
+                                std::hint::black_box(s.sample_2d(k, 3 + j));
+                            }
+                        } else {
+                            let mut s = PixelSampler::new(p, k, d.base.seed);
+                            s.start_dimension(3);
+                            for _ in 0..dims_per_sample {
+                                std::hint::black_box(s.next_1d());
+                            }
                         }
                     }
                 }

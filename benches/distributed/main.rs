@@ -40,17 +40,29 @@ pub(crate) fn with_size(scene: &Scene, size: u32) -> Scene {
     scene.clone().with_camera(camera).expect("a valid camera")
 }
 
-/// The settings compared: (name, settings at 1 spp; the spp and seed are set per run).
+/// The settings compared: (name, settings; the spp and seed are set per run). The first is
+/// the default before the Sobol' sampler (jittered pixels, stratified independent samples,
+/// one light sample).
 pub(crate) fn settings() -> Vec<(&'static str, Distributed)> {
-    let d = Distributed::default();
-    let jitter = Distributed {
-        base: Whitted {
-            pattern: Pattern::Jittered,
-            ..d.base
-        },
-        ..d
+    let with = |pattern, light_samples| {
+        let d = Distributed::default();
+        Distributed {
+            base: Whitted { pattern, ..d.base },
+            light_samples,
+            ..d
+        }
     };
-    vec![("default", d), ("jitter", jitter)]
+    let mut v = vec![
+        ("jitter, K = 1 (old default)", with(Pattern::Jittered, 1)),
+        ("jitter, K = 2", with(Pattern::Jittered, 2)),
+        ("sobol, K = 1", with(Pattern::Sobol, 1)),
+        ("sobol, K = 2", with(Pattern::Sobol, 2)),
+    ];
+    let d = Distributed::default();
+    if !v.iter().any(|(_, s)| *s == d) {
+        v.push(("default", d));
+    }
+    v
 }
 
 /// `d` at `spp` samples per pixel with `seed`.
@@ -138,6 +150,15 @@ fn versus_mitsuba() {
         );
         return;
     };
+    // The reference's own noise: a quarter of the MSE between its two independent halves,
+    // subtracted from every MSE below (it is in each of them, independent of the render).
+    let noise = match (
+        strahl::io::image::read_exr(format!("{peers}/mitsuba_direct_ref_a.exr")),
+        strahl::io::image::read_exr(format!("{peers}/mitsuba_direct_ref_b.exr")),
+    ) {
+        (Ok(a), Ok(b)) => Some((a, b)),
+        _ => None,
+    };
     let Some(mut mitsuba) = mitsuba::Mitsuba::start() else {
         return;
     };
@@ -145,14 +166,17 @@ fn versus_mitsuba() {
     let geometry = strahl::geometry_of(&scene);
     let masked = strahl::area_light_pixels(&scene);
     let kept = masked.iter().filter(|m| !**m).count();
+    let noise_mse = noise.map_or(0.0, |(a, b)| mse(&a, &b, &masked) / 4.0);
     let rounds = env_list("DIST_BENCH_ROUNDS", &[3])[0].max(1);
     let settings = settings();
     let mut md = format!(
         "## Against Mitsuba 3\n\nCornell box, direct light, {SIZE}×{SIZE}, RMSE over {kept} \
          pixels (the light's left out) against Mitsuba's converged reference (its own RMSE \
-         ≈ 2.1e-5); {} rayon threads; {}; {rounds} interleaved rounds, median seconds, MSE \
-         averaged over the rounds; R = MSE·t / Mitsuba's\n\n\
+         {:.2e}, from its two halves, is subtracted in MSE); {} rayon threads; {}; {rounds} \
+         interleaved rounds, median seconds, MSE averaged over the rounds; R = MSE·t / \
+         Mitsuba's\n\n\
          | spp | renderer | seconds | RMSE | MSE × s | R |\n| ---: | --- | ---: | ---: | ---: | ---: |\n",
+        noise_mse.sqrt(),
         rayon::current_num_threads(),
         mitsuba.banner,
     );
@@ -173,8 +197,11 @@ fn versus_mitsuba() {
             mses[n - 1] += mse(&image, &reference, &masked) / f64::from(rounds);
         }
         let t: Vec<f64> = secs.into_iter().map(median).collect();
-        let theirs = mses[n - 1] * t[n - 1];
         let names = settings.iter().map(|(s, _)| *s).chain(["Mitsuba 3"]);
+        for m in &mut mses {
+            *m = (*m - noise_mse).max(0.0);
+        }
+        let theirs = mses[n - 1] * t[n - 1];
         for (i, name) in names.enumerate() {
             let (rmse, mt) = (mses[i].sqrt(), mses[i] * t[i]);
             let r = mt / theirs;

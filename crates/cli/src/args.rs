@@ -214,8 +214,10 @@ pub(crate) struct RenderArgs {
     /// else 1].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_SPP)))]
     pub(crate) spp: Option<u32>,
-    /// Where the samples go in the pixel: grid, random, jitter or poisson [default: grid for
-    /// 1 sample per pixel (the pixel centre), else jitter].
+    /// Where the samples go in the pixel: grid, random, jitter, poisson or sobol (Owen-scrambled
+    /// Sobol' points; the distributed tracer then draws every dimension from them) [default:
+    /// grid for 1 sample per pixel (the pixel centre), else sobol for distributed and
+    /// radiosity-trace, jitter for the others].
     #[arg(long)]
     pub(crate) pattern: Option<Pattern>,
     /// Adaptive supersampling (corners, subdivided where they differ) instead of --spp.
@@ -237,7 +239,7 @@ pub(crate) struct RenderArgs {
     #[arg(long)]
     pub(crate) fresnel: bool,
     /// Distributed and radiosity-trace: light samples per shading point (each to one area
-    /// light; to every one with --light-selection all), 1 to 4096 [default: 1].
+    /// light; to every one with --light-selection all), 1 to 4096 [default: 2].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_LIGHT_SAMPLES)))]
     pub(crate) light_samples: Option<u32>,
     /// Distributed: the direct light of area lights by light samples, BRDF samples, or both

@@ -3,7 +3,7 @@
 //! ```text
 //! strahl render [SCENE] [--pipeline whitted|distributed|gouraud|phong|radiosity|radiosity-trace]
 //!               [--width W] [--height H] [--spp N]
-//!               [--pattern grid|random|jitter|poisson] [--adaptive] [--max-depth D]
+//!               [--pattern grid|random|jitter|poisson|sobol] [--adaptive] [--max-depth D]
 //!               [--min-weight W] [--fresnel] [--seed S] [--threads T] [--exposure E]
 //!               [--out FILE.png|FILE.exr] [--stats FILE.json] [--ray-tree X,Y]
 //!               distributed only: [--light-samples K] [--direct light|brdf|mis]

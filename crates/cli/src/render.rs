@@ -42,10 +42,14 @@ impl Format {
     }
 }
 
-/// The pattern of `--pattern`, or its default: the pixel centre for one sample, else jittered.
+/// The pattern of `--pattern`, or its default: the pixel centre for one sample, else the
+/// distributed tracer's default (Sobol') for the pipelines that trace it, jittered for the
+/// others.
 pub(crate) fn pattern(a: &RenderArgs) -> Pattern {
     a.pattern.unwrap_or(if a.spp() == 1 {
         Pattern::Grid
+    } else if matches!(a.pipeline, Pipeline::Distributed | Pipeline::RadiosityTrace) {
+        Distributed::default().base.pattern
     } else {
         Pattern::Jittered
     })

@@ -220,17 +220,19 @@ fn distributed_stats_count_the_samples_the_scene_needs() {
         assert_eq!(drawn[kind].as_u64(), Some(0), "{kind}: {j}");
     }
     assert_eq!(j["pipeline"], "distributed");
-    assert_eq!(j["light_samples"].as_u64(), Some(1));
+    // The default: two light samples, Sobol' points.
+    assert_eq!(j["light_samples"].as_u64(), Some(2));
+    assert_eq!(j["pattern"], "sobol", "{j}");
     assert_eq!(j["aperture_radius"].as_f64(), Some(0.0));
     assert_eq!(shutter(&j), [0.0, 0.0]);
-    // One light point per shading point (one per eye ray at most: no mirrors, one light, K
-    // = 1); a shadow ray for each that faces the light, so never more shadow rays than points.
+    // K = 2 light points per shading point (one per eye ray at most: no mirrors, one light);
+    // a shadow ray for each that faces the light, so never more shadow rays than points.
     let (light, shadow, eye) = (
         drawn["light"].as_u64().unwrap(),
         j["rays"]["shadow"].as_u64().unwrap(),
         j["pixel_samples"].as_u64().unwrap(),
     );
-    assert!(light <= eye && shadow <= light, "{j}");
+    assert!(light <= 2 * eye && light % 2 == 0 && shadow <= light, "{j}");
     // A lens: one lens point per pixel sample.
     for spp in [1u64, 3] {
         let s = spp.to_string();
@@ -339,7 +341,7 @@ fn distributed_exr_is_the_library_render() {
     let tracer = Distributed {
         base: Whitted {
             samples_per_pixel: 2,
-            pattern: Pattern::Jittered,
+            pattern: Pattern::Sobol,
             seed: 3,
             ..Whitted::default()
         },

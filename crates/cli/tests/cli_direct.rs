@@ -59,7 +59,7 @@ fn the_flags_reach_the_tracer_and_the_statistics() {
     let tracer = Distributed {
         base: Whitted {
             samples_per_pixel: 2,
-            pattern: Pattern::Jittered,
+            pattern: Pattern::Sobol,
             seed: 5,
             ..Whitted::default()
         },

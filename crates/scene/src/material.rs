@@ -150,7 +150,7 @@ impl Material {
     /// mirror direction of the incident light and the outgoing direction (0 for cos α ≤ 0).
     #[must_use]
     pub fn phong_brdf(&self, cos_alpha: f32) -> Vec3 {
-        if cos_alpha <= 0.0 {
+        if cos_alpha <= 0.0 || self.specular == Vec3::ZERO {
             return Vec3::ZERO;
         }
         self.specular * ((self.shininess + 2.0) / (2.0 * PI) * cos_alpha.powf(self.shininess))

@@ -22,9 +22,11 @@
 //! - **motion blur:** one instant of the shutter per pixel sample, when something moves and the
 //!   shutter is open over an interval.
 //!
-//! Each pixel sample draws its numbers from its own `PixelSampler` (pixel, sample index,
-//! seed): dimensions 0–1 the lens, 2 the time, then the numbers of each light sample, BRDF
-//! sample and glossy bounce, in the order the recursion needs them. Nothing is drawn that a
+//! Each pixel sample draws its numbers from the padded Owen-scrambled Sobol' sampler (with
+//! [`Pattern::Sobol`], the default; `strahl_sampling::sobol`), or from its own independent
+//! `PixelSampler` (pixel, sample index, seed), stratified across the pixel's samples (the
+//! other patterns, see [`Distributed::stratified`]): the lens, the time, then the numbers of
+//! each light sample, BRDF sample and glossy bounce, in the order the recursion needs them. Nothing is drawn that a
 //! scene does not need: without an aperture no lens samples, without motion no time samples,
 //! without gloss only ideal rays, with point lights only one shadow ray per light, without a
 //! Phong lobe or large lights no BRDF samples, with one area light no choice among lights;
@@ -68,6 +70,10 @@ pub struct Distributed {
     /// so that film position, choice and point stay independent and the estimate unbiased.
     /// Deeper bounces and adaptive supersampling draw independent points. `false`: every
     /// sample independent (the plain Monte Carlo estimator, error ∝ 1/√spp).
+    ///
+    /// With [`Pattern::Sobol`] (the default) this field has no effect: every dimension, at
+    /// every depth, is one of the Sobol' sampler's, whose spp (times K for the light and
+    /// BRDF samples) points per pixel and dimension are a scrambled (0, m, 2)-net.
     pub stratified: bool,
     /// How the direct light of area lights is estimated: strategy, emitter selection, point
     /// sampling (see [`DirectLight`]).
@@ -75,15 +81,22 @@ pub struct Distributed {
 }
 
 impl Default for Distributed {
-    /// 16 jittered samples per pixel, one light sample each.
+    /// 16 samples per pixel from the padded Owen-scrambled Sobol' sampler
+    /// ([`Pattern::Sobol`]), two light samples each.
+    ///
+    /// Chosen by `cargo bench --bench distributed` (AMD EPYC, AVX2, 2 threads), MSE × time
+    /// against the jittered pattern with one light sample (the default until 2026-12): on the
+    /// Cornell box's direct light 0.30–0.57 of it from 16 to 1024 spp and 0.40–0.67 of
+    /// Mitsuba 3's; on a glossy floor 0.32–0.38; through a thin lens, where the lens and not
+    /// the light carries the error, 0.75–0.90 (one light sample: 0.61–0.66).
     fn default() -> Self {
         Self {
             base: Whitted {
                 samples_per_pixel: 16,
-                pattern: Pattern::Jittered,
+                pattern: Pattern::Sobol,
                 ..Whitted::default()
             },
-            light_samples: 1,
+            light_samples: 2,
             stratified: true,
             direct: DirectLight::default(),
         }

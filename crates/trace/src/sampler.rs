@@ -24,8 +24,9 @@ pub(crate) struct Dist {
     index: u32,
     seed: u64,
     sampler: Option<PixelSampler>,
-    /// The pixel's padded Sobol' sampler, if it is used.
-    sobol: Option<SobolPixel>,
+    /// The pixel's padded Sobol' sampler, if it is used, and the one of its spp·K points
+    /// for the estimators.
+    sobol: Option<(SobolPixel, SobolPixel)>,
     /// The next Sobol' dimension, and the current estimator's two.
     next_dimension: u32,
     estimator: (u32, u32),
@@ -54,7 +55,15 @@ impl Dist {
             index,
             seed,
             sampler: None,
-            sobol: sobol.map(|n| SobolPixel::new(pixel, n, seed)),
+            sobol: sobol.map(|n| {
+                let s = SobolPixel::new(pixel, n, seed);
+                let k = if light_samples == 1 {
+                    s
+                } else {
+                    SobolPixel::new(pixel, n * light_samples, seed)
+                };
+                (s, k)
+            }),
             next_dimension: 3,
             estimator: (0, 0),
             light_samples,
@@ -75,7 +84,7 @@ impl Dist {
 
     /// The lens point (dimensions 0 and 1; Sobol' dimension 1).
     pub(crate) fn lens(&mut self) -> Vec2 {
-        if let Some(s) = self.sobol {
+        if let Some((s, _)) = self.sobol {
             return s.sample_2d(self.index, 1);
         }
         let s = self.sampler();
@@ -88,7 +97,7 @@ impl Dist {
 
     /// The shutter instant (dimension 2).
     pub(crate) fn time(&mut self) -> f32 {
-        if let Some(s) = self.sobol {
+        if let Some((s, _)) = self.sobol {
             return s.sample_1d(self.index, 2);
         }
         let s = self.sampler();
@@ -101,7 +110,7 @@ impl Dist {
 
     /// The next 2-D point of the recursion's dimensions.
     pub(crate) fn next_2d(&mut self) -> Vec2 {
-        if let Some(s) = self.sobol {
+        if let Some((s, _)) = self.sobol {
             let d = self.next_dimension;
             self.next_dimension += 1;
             return s.sample_2d(self.index, d);
@@ -109,20 +118,14 @@ impl Dist {
         self.sampler().next_2d()
     }
 
-    /// [`Dist::stratified`] from the pixel's Sobol' sampler `s`: the estimator's K samples
-    /// are points i·K + k of the pixel's spp·K.
+    /// [`Dist::stratified`] from the pixel's Sobol' sampler `s` of spp·K points: the
+    /// estimator's K samples are points i·K + k.
     fn sobol_estimator(&mut self, s: SobolPixel, k: u32, choice: bool) -> (f32, Vec2) {
         if k == 0 {
             self.estimator = (self.next_dimension, self.next_dimension + 1);
             self.next_dimension += 2;
         }
-        let big_k = self.light_samples;
-        let j = self.index * big_k + k;
-        let s = if big_k == 1 {
-            s
-        } else {
-            SobolPixel::new(self.pixel, s.points() * big_k, self.seed)
-        };
+        let j = self.index * self.light_samples + k;
         let point = s.sample_2d(j, self.estimator.0);
         let one = if choice {
             s.sample_1d(j, self.estimator.1)
@@ -136,7 +139,7 @@ impl Dist {
     /// of depth `depth` (see [`Distributed::stratified`](crate::Distributed::stratified)); `tag` tells estimators apart. Without `choice`,
     /// no 1-D number is drawn (0 is returned).
     fn stratified(&mut self, k: u32, depth: u32, tag: u64, choice: bool) -> (f32, Vec2) {
-        if let Some(s) = self.sobol {
+        if let Some((_, s)) = self.sobol {
             return self.sobol_estimator(s, k, choice);
         }
         let big_k = self.light_samples;

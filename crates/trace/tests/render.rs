@@ -10,7 +10,7 @@ use common::geometry;
 use glam::Vec3;
 use strahl_sampling::Pattern;
 use strahl_scene::{Film, Scene};
-use strahl_trace::{Adaptive, Control, Progress, Whitted};
+use strahl_trace::{Adaptive, Control, Distributed, Progress, Whitted};
 
 fn cornell(size: u32) -> Scene {
     let scene = strahl_scene::presets::cornell_box();
@@ -65,6 +65,60 @@ fn same_image_for_any_thread_count_and_tile_size() {
                 assert_eq!(r.film, reference.film);
                 assert_eq!(r.stats.rays, reference.stats.rays);
                 assert_eq!(r.stats.stops, reference.stats.stops);
+            }
+        }
+    }
+}
+
+/// The distributed tracer too, with every dimension sampled (a thin lens, an open shutter, the
+/// area light, two light samples): the Sobol' sampler (the default) and the stratified
+/// independent one give bit-identical films on 1 and 2 threads and any tile size.
+#[test]
+fn distributed_same_image_for_any_thread_count_and_tile_size() {
+    let scene = {
+        let s = cornell(24);
+        let camera = s
+            .camera()
+            .with_thin_lens(20.0, 900.0)
+            .with_shutter(0.0, 1.0);
+        s.with_camera(camera).unwrap()
+    };
+    let geo = geometry(&scene);
+    let pool = |n| {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build()
+            .unwrap()
+    };
+    for pattern in [Pattern::Sobol, Pattern::Jittered] {
+        let d = Distributed::default();
+        let base = Distributed {
+            base: Whitted {
+                samples_per_pixel: 8,
+                pattern,
+                seed: 5,
+                ..d.base
+            },
+            ..d
+        };
+        let reference = pool(1).install(|| base.render(&scene, &geo));
+        assert!(reference.stats.drawn.lens > 0 && reference.stats.drawn.light > 0);
+        for threads in [1, 2] {
+            for tile_size in [1, 5, 16] {
+                let t = Distributed {
+                    base: Whitted {
+                        tile_size,
+                        ..base.base
+                    },
+                    ..base
+                };
+                let r = pool(threads).install(|| t.render(&scene, &geo));
+                assert!(
+                    r.film == reference.film,
+                    "{pattern:?}: {threads} threads, tiles of {tile_size}"
+                );
+                assert_eq!(r.stats.rays, reference.stats.rays);
+                assert_eq!(r.stats.drawn, reference.stats.drawn);
             }
         }
     }
