@@ -84,8 +84,13 @@ fn stages(scene: &Scene, geometry: &Accelerator, d: Distributed, threads: usize)
     );
     let samples = recorded.stats.samples;
     let drawn = recorded.stats.drawn;
-    let dims_per_sample =
-        (2 * (drawn.light + drawn.brdf + drawn.gloss + drawn.lens) + drawn.time) / samples.max(1);
+    // The 2-D draws per sample on average; sample s draws ⌊(s + 1)·a⌋ − ⌊s·a⌋ of them.
+    let pairs_per_sample =
+        (drawn.light + drawn.brdf + drawn.gloss + drawn.lens) as f64 / samples.max(1) as f64;
+    let pairs = |s: u64| {
+        ((s + 1) as f64 * pairs_per_sample).floor() as u32
+            - (s as f64 * pairs_per_sample).floor() as u32
+    };
     let pattern = PixelPattern::new(d.base.pattern, spp, d.base.seed);
     pool.install(|| {
         let total = time5(|| {
@@ -105,22 +110,22 @@ fn stages(scene: &Scene, geometry: &Accelerator, d: Distributed, threads: usize)
             });
         });
         let sobol = d.base.pattern == Pattern::Sobol;
-        let pairs = (dims_per_sample / 2) as u32;
         let sampler = time5(|| {
             (0..h).into_par_iter().for_each(|y| {
                 for x in 0..w {
                     let p = UVec2::new(x, y);
                     for k in 0..spp {
+                        let n = pairs(u64::from((y * w + x) * spp + k));
                         if sobol {
                             let s = SobolPixel::new(p, spp * d.light_samples, d.base.seed);
-                            for j in 0..pairs {
+                            for j in 0..n {
                                 std::hint::black_box(s.sample_2d(k, 3 + j));
                             }
                         } else {
                             let mut s = PixelSampler::new(p, k, d.base.seed);
                             s.start_dimension(3);
-                            for _ in 0..dims_per_sample {
-                                std::hint::black_box(s.next_1d());
+                            for _ in 0..n {
+                                std::hint::black_box(s.next_2d());
                             }
                         }
                     }

@@ -1,8 +1,8 @@
 //! Owen-scrambled Sobol' points, padded per dimension: a low-discrepancy sampler whose every
 //! value is a pure function of (pixel, sample index, dimension, seed).
 //!
-//! **Sobol'.** Sample a of Sobol' dimension j is the binary fraction x = Σ_k a_k C_j[k], the
-//! XOR of the columns of generator matrix C_j selected by the bits a_k of a (Sobol' 1967).
+//! **Sobol'.** Sample a of Sobol' dimension j is the binary fraction x = Σ_k a_k c_{j,k}, the
+//! XOR of the columns c_{j,k} of generator matrix C_j selected by the bits a_k of a (Sobol' 1967).
 //! Dimension 0 is the van der Corput sequence (C₀ = identity: x is a's bits reversed);
 //! dimension 1 has the primitive polynomial x + 1, whose direction numbers obey
 //! v_k = v_{k−1} ⊕ (v_{k−1} ≫ 1) from v₀ = ½ (the Pascal matrix mod 2). Together they form a
@@ -66,7 +66,7 @@ const C1: [u32; 32] = {
 
 /// Dimension 1 bit-reversed, a byte of the index at a time: `C1_REVERSED[b][v]` is the XOR
 /// of the reversed columns 8b + k for the set bits k of v.
-const C1_REVERSED: [[u32; 256]; 4] = {
+static C1_REVERSED: [[u32; 256]; 4] = {
     let mut t = [[0u32; 256]; 4];
     let mut b = 0;
     while b < 4 {
@@ -225,6 +225,14 @@ impl SobolPixel {
         self.n
     }
 
+    /// The same pixel's sampler with `n` points per dimension (as [`SobolPixel::new`] with
+    /// `n`, without hashing the pixel again).
+    #[must_use]
+    #[inline]
+    pub fn with_points(self, n: u32) -> Self {
+        Self { n, ..self }
+    }
+
     /// The permuted index of `index` in `dimension` and the dimension's two scramble seeds.
     #[inline]
     fn index(&self, index: u32, dimension: u32) -> (u32, u32, u32) {
@@ -362,6 +370,12 @@ mod tests {
 
     /// A value depends on (pixel, seed, n, index, dimension) alone: computing in another
     /// order, or from another instance, gives the same bits; other coordinates differ.
+    #[test]
+    fn with_points_is_new() {
+        let a = SobolPixel::new(UVec2::new(9, 2), 8, 4);
+        assert_eq!(a.with_points(32), SobolPixel::new(UVec2::new(9, 2), 32, 4));
+    }
+
     #[test]
     fn values_are_pure() {
         let a = SobolPixel::new(UVec2::new(5, 6), 16, 3);

@@ -73,7 +73,11 @@ pub struct Distributed {
     ///
     /// With [`Pattern::Sobol`] (the default) this field has no effect: every dimension, at
     /// every depth, is one of the Sobol' sampler's, whose spp (times K for the light and
-    /// BRDF samples) points per pixel and dimension are a scrambled (0, m, 2)-net.
+    /// BRDF samples) points per pixel and dimension are a scrambled (0, m, 2)-net. Its
+    /// dimensions: 0 the film position (the pattern's), 1 the lens, 2 the time, then one per
+    /// 2-D draw of the recursion (a glossy bounce) and two per estimator (its points and its
+    /// 1-D choices of light or lobe), in the order the recursion asks for them; the K samples
+    /// of an estimator in pixel sample i are points i·K + k of their dimension's spp·K.
     pub stratified: bool,
     /// How the direct light of area lights is estimated: strategy, emitter selection, point
     /// sampling (see [`DirectLight`]).

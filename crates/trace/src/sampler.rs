@@ -1,12 +1,6 @@
-//! The distributed tracer's random numbers for one pixel sample: independent values,
-//! stratified across the pixel's samples where that pays (documented on the public
-//! [`Distributed::stratified`](crate::Distributed::stratified)), or the padded Sobol'
-//! sampler's with [`Pattern::Sobol`](strahl_sampling::Pattern::Sobol).
-//!
-//! Sobol' dimensions: 0 the film position (the pattern's), 1 the lens, 2 the time, then one
-//! per 2-D draw of the recursion (glossy bounces) and two per estimator (its points and its
-//! 1-D choices), in the order the recursion asks for them. The K samples of an estimator
-//! in pixel sample i are points i·K + k of one dimension's spp·K points.
+//! The distributed tracer's random numbers for one pixel sample: the padded Sobol' sampler's,
+//! or independent values stratified across the pixel's samples; documented on the public
+//! [`Distributed::stratified`](crate::Distributed::stratified).
 
 use glam::{UVec2, Vec2};
 use strahl_sampling::hash::hash4;
@@ -57,12 +51,7 @@ impl Dist {
             sampler: None,
             sobol: sobol.map(|n| {
                 let s = SobolPixel::new(pixel, n, seed);
-                let k = if light_samples == 1 {
-                    s
-                } else {
-                    SobolPixel::new(pixel, n * light_samples, seed)
-                };
-                (s, k)
+                (s, s.with_points(n * light_samples))
             }),
             next_dimension: 3,
             estimator: (0, 0),
