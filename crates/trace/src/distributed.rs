@@ -90,9 +90,10 @@ impl Default for Distributed {
     ///
     /// Chosen by `cargo bench --bench distributed` (AMD EPYC, AVX2, 2 threads), MSE × time
     /// against the jittered pattern with one light sample (the default until 2026-12): on the
-    /// Cornell box's direct light 0.30–0.57 of it from 16 to 1024 spp and 0.40–0.67 of
-    /// Mitsuba 3's; on a glossy floor 0.32–0.38; through a thin lens, where the lens and not
-    /// the light carries the error, 0.75–0.90 (one light sample: 0.61–0.66).
+    /// Cornell box's direct light 0.35–0.57 of it from 16 to 1024 spp and 0.36–0.64 of
+    /// Mitsuba 3's (0.5 or less up to 256 spp); on a glossy floor 0.32–0.38; through a thin
+    /// lens, where the lens and not the light carries the error, 0.75–0.90 (one light
+    /// sample: 0.61–0.66).
     fn default() -> Self {
         Self {
             base: Whitted {

@@ -5,6 +5,7 @@
 mod brdf;
 mod direct;
 mod emitter;
+mod lambert;
 mod settings;
 mod tree;
 

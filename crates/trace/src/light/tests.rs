@@ -12,7 +12,8 @@ use strahl_geometry::{Primitive, PrimitiveList, SurfacePoint, Triangle};
 use strahl_sampling::Pcg32;
 use strahl_scene::{Camera, Material, Mesh, ObjectDesc, Scene};
 
-use super::emitter::{Emitter, Receiver, Shape, clipped_polygon_irradiance};
+use super::emitter::{Emitter, Receiver, Shape};
+use super::lambert::clipped_polygon_irradiance;
 use super::{DirectLight, EmitterSampling, LightSelection, Lights, Shading, Strategy, direct};
 use crate::sampler::Dist;
 use crate::stats::RenderStats;
