@@ -51,7 +51,7 @@ impl Dist {
             sampler: None,
             sobol: sobol.map(|n| {
                 let s = SobolPixel::new(pixel, n, seed);
-                (s, s.with_points(n * light_samples))
+                (s, s.with_points(n.saturating_mul(light_samples)))
             }),
             next_dimension: 3,
             estimator: (0, 0),
@@ -114,7 +114,7 @@ impl Dist {
             self.estimator = (self.next_dimension, self.next_dimension + 1);
             self.next_dimension += 2;
         }
-        let j = self.index * self.light_samples + k;
+        let j = self.index.wrapping_mul(self.light_samples).wrapping_add(k);
         let point = s.sample_2d(j, self.estimator.0);
         let one = if choice {
             s.sample_1d(j, self.estimator.1)
