@@ -11,6 +11,8 @@
 //!   rendered in turn, `DIST_BENCH_ROUNDS` rounds (default 3) with seeds 0, 1, …: median
 //!   seconds, RMSE from the mean MSE over the rounds, MSE × s, and R = (MSE·t) strahl /
 //!   (MSE·t) Mitsuba. CSV: `target/bench/distributed_mitsuba.csv`.
+//!   `DIST_BENCH_SETTINGS="K = 2,K = 4"` keeps the settings whose names contain one of the
+//!   comma-separated words (in every section).
 //! - `breakdown`: nanoseconds per pixel sample by stage, 1 and 2 threads (see
 //!   [`breakdown`]).
 //! - `scenes`: the glossy floor and the depth-of-field box, each strahl setting against a
@@ -57,10 +59,14 @@ pub(crate) fn settings() -> Vec<(&'static str, Distributed)> {
         ("jitter, K = 2", with(Pattern::Jittered, 2)),
         ("sobol, K = 1", with(Pattern::Sobol, 1)),
         ("sobol, K = 2", with(Pattern::Sobol, 2)),
+        ("sobol, K = 4", with(Pattern::Sobol, 4)),
     ];
     let d = Distributed::default();
     if !v.iter().any(|(_, s)| *s == d) {
         v.push(("default", d));
+    }
+    if let Ok(keep) = std::env::var("DIST_BENCH_SETTINGS") {
+        v.retain(|(name, _)| keep.split(',').any(|k| name.contains(k.trim())));
     }
     v
 }
