@@ -123,7 +123,7 @@ pub(crate) struct Prepared {
 /// spherical rectangle: the light is then small and far enough that the geometry term is
 /// nearly bilinear over it, and the map costs a few multiplications instead of the spherical
 /// rectangle's inverse trigonometry (measured by `cargo bench --bench distributed`).
-/// On the Cornell box at 64 spp this takes 84 % of the light samples and left the RMSE
+/// On the Cornell box at 64 spp this takes 82 % of the light samples and left the RMSE
 /// within 0.3 % of the spherical rectangle's everywhere (4.2864e-4 against 4.2975e-4).
 pub(crate) const BILINEAR_AREA_MAX_SOLID_ANGLE: f32 = 1.0;
 
