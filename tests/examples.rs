@@ -34,6 +34,7 @@ fn every_example_writes_its_png() {
         ("whitted", &[]),
         ("distributed", &[]),
         ("radiosity_raytrace", &["150"]),
+        ("textured_model", &[]),
     ] {
         let png = dir.join(format!("{name}.png"));
         let out = Command::new(example(name))

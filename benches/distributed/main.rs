@@ -19,10 +19,13 @@
 //!   reference of its own (two independent halves): MSE × s per setting.
 //! - `overhead`: the Cornell box with a point light (no distributed dimension), `Whitted`
 //!   against `Distributed` (bit-identical images), medians of 11 interleaved runs.
+//! - `textures`: the box with a bilinear texture on every wall against the plain box
+//!   (see [`textures`]).
 
 mod breakdown;
 mod mitsuba;
 mod scenes;
+mod textures;
 
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -244,5 +247,8 @@ fn main() {
     }
     if on("overhead") {
         overhead();
+    }
+    if on("textures") {
+        textures::run();
     }
 }

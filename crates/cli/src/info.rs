@@ -43,7 +43,25 @@ fn describe(scene: &Scene, name: &str) -> String {
     );
     for o in scene.objects() {
         let shape = match &o.shape {
-            Shape::Mesh(m) => format!("mesh of {} triangles", m.len()),
+            Shape::Mesh(m) => {
+                let has: Vec<&str> = [
+                    (m.has_normals(), "normals"),
+                    (m.has_uvs(), "texture coordinates"),
+                    (m.has_colors(), "vertex colours"),
+                ]
+                .into_iter()
+                .filter_map(|(b, n)| b.then_some(n))
+                .collect();
+                format!(
+                    "mesh of {} triangles, {}",
+                    m.len(),
+                    if has.is_empty() {
+                        "faceted (no normals, texture coordinates or colours)".to_owned()
+                    } else {
+                        format!("with {}", has.join(", "))
+                    }
+                )
+            }
             Shape::Sphere(sp) => format!("sphere of radius {}", sp.radius),
         };
         let _ = writeln!(
@@ -59,6 +77,50 @@ fn describe(scene: &Scene, name: &str) -> String {
         );
     }
     let _ = writeln!(s, "materials: {}", scene.materials().len());
+    for (name, m) in scene.materials() {
+        let maps: Vec<String> = [
+            ("diffuse", m.maps.diffuse),
+            ("specular", m.maps.specular),
+            ("emission", m.maps.emission),
+        ]
+        .into_iter()
+        .filter_map(|(what, id)| {
+            id.map(|id| format!("{what} × {}", scene.textures()[id.0 as usize].0))
+        })
+        .collect();
+        if !maps.is_empty() {
+            let _ = writeln!(s, "  {name}: textured ({})", maps.join(", "));
+        }
+    }
+    let _ = writeln!(s, "textures: {}", scene.textures().len());
+    for (name, t) in scene.textures() {
+        let [w, h] = t.resolution();
+        let _ = writeln!(
+            s,
+            "  {name}: {w}×{h}, {} mip levels, {:?} wrap, {:?} filter",
+            t.levels(),
+            t.wrap(),
+            t.filter()
+        );
+    }
+    if scene.repaired_normals() > 0 {
+        let _ = writeln!(
+            s,
+            "{} shading normals were not finite or of zero length: the faces' normals are used there",
+            scene.repaired_normals()
+        );
+    }
+    if let Some(e) = scene.environment() {
+        match e.texture() {
+            Some(t) => {
+                let [w, h] = t.resolution();
+                let _ = writeln!(s, "environment: a {w}×{h} image × {}", e.scale());
+            }
+            None => {
+                let _ = writeln!(s, "environment: uniform {}", e.scale());
+            }
+        }
+    }
     let area = scene.area_lights();
     let _ = writeln!(
         s,

@@ -66,7 +66,23 @@ fn one_line(message: &str) -> String {
 /// The scene at `path` (by extension), or the built-in Cornell box; with its name for reports.
 fn load_scene(path: Option<&Path>) -> Result<(Scene, String), Failure> {
     match path {
-        Some(p) => Ok((strahl::io::load_scene(p)?, p.display().to_string())),
+        Some(p) => {
+            let gltf = p
+                .extension()
+                .and_then(|e| e.to_str())
+                .is_some_and(|e| e.eq_ignore_ascii_case("gltf") || e.eq_ignore_ascii_case("glb"));
+            let scene = if gltf {
+                // What the loader decided for the user (a default environment) is said.
+                let (scene, report) = strahl::io::load_gltf_with_report(p)?;
+                for note in &report.notes {
+                    eprintln!("note: {}: {note}", p.display());
+                }
+                scene
+            } else {
+                strahl::io::load_scene(p)?
+            };
+            Ok((scene, p.display().to_string()))
+        }
         None => Ok((
             strahl::scene::presets::cornell_box(),
             "the built-in Cornell box".into(),

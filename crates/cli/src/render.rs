@@ -6,10 +6,11 @@ use std::sync::atomic::{AtomicUsize, Ordering};
 use std::time::Instant;
 
 use indicatif::{ProgressBar, ProgressStyle};
+use strahl::glam::Vec3;
 use strahl::io::image::{PngOptions, write_exr, write_png};
 use strahl::raster::{Pipeline as Raster, Shading, Stats};
 use strahl::sampling::{Pattern, PixelPattern};
-use strahl::scene::{Image, Scene};
+use strahl::scene::{Environment, Image, Scene, Texture};
 use strahl::trace::{
     Adaptive, Cancelled, Control, DirectLight, Distributed, EmitterSampling, LightSelection,
     Progress, RayTree, Render, Strategy, Whitted,
@@ -199,6 +200,14 @@ pub(crate) fn refocused(scene: Scene, a: &RenderArgs) -> Result<Scene, Failure> 
 
 /// The scene with `--width` and `--height` applied.
 pub(crate) fn resized(scene: Scene, a: &RenderArgs) -> Result<Scene, Failure> {
+    let scene = match &a.environment {
+        Some(spec) => scene
+            .to_builder()
+            .environment(environment(spec)?)
+            .build()
+            .map_err(|e| Failure(format!("--environment {spec}: {e}")))?,
+        None => scene,
+    };
     let cam = *scene.camera();
     if a.width.is_none() && a.height.is_none() {
         return Ok(scene);
@@ -210,6 +219,20 @@ pub(crate) fn resized(scene: Scene, a: &RenderArgs) -> Result<Scene, Failure> {
     scene
         .with_camera(cam.with_resolution(w, h))
         .map_err(|e| Failure(format!("--width {w} --height {h}: {e}")))
+}
+
+/// `--environment`: an EXR file, or three comma-separated radiances.
+fn environment(spec: &str) -> Result<Environment, Failure> {
+    let numbers: Option<Vec<f32>> = spec.split(',').map(|v| v.trim().parse().ok()).collect();
+    if let Some([r, g, b]) = numbers.as_deref() {
+        return Ok(Environment::uniform(Vec3::new(*r, *g, *b)));
+    }
+    let image = strahl::io::image::read_exr(spec)
+        .map_err(|e| Failure(format!("--environment {spec}: {e}")))?;
+    let texels = image.pixels().iter().map(|p| p.extend(1.0)).collect();
+    let texture = Texture::new(image.width(), image.height(), texels)
+        .map_err(|e| Failure(format!("--environment {spec}: {e}")))?;
+    Ok(Environment::map(texture, Vec3::ONE))
 }
 
 /// The OBJ file next to the ray tree's JSON file.

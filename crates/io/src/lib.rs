@@ -4,6 +4,8 @@
 //!   OBJ file with its MTL ([`load_obj`]), or a glTF 2.0 file ([`load_gltf`]), by extension;
 //! - [`write_toml`]: a scene as TOML plus one OBJ file per mesh;
 //! - [`image`]: EXR in and out (linear float RGB, bit-exact), PNG out (exposure, sRGB);
+//! - [`texture`]: PNG and JPEG textures in ([`load_texture`], [`decode_texture`]), for the
+//!   loaders' texture maps;
 //! - errors arranged by who is at fault: [`LoadError`] and [`image::ImageError`]. Bad input is an error naming the file,
 //!   and the table (or object, or line) and key; it never panics.
 //!
@@ -17,6 +19,7 @@ mod error;
 pub mod gltf;
 pub mod image;
 pub mod obj;
+pub mod texture;
 pub mod toml_scene;
 
 use std::path::Path;
@@ -26,6 +29,8 @@ pub use error::{LoadError, MAX_FILE_BYTES};
 pub use gltf::{GltfReport, load_gltf, load_gltf_with_report};
 #[doc(inline)]
 pub use obj::{DEFAULT_MATERIAL, OBJ_RESOLUTION, load_obj};
+#[doc(inline)]
+pub use texture::{decode_texture, load_texture};
 #[doc(inline)]
 pub use toml_scene::{load_toml, parse_toml, write_toml};
 

@@ -4,28 +4,41 @@
 //! Files are read by this crate (bounded, see [`crate::MAX_FILE_BYTES`]) and handed to
 //! `tobj::load_obj_buf`; before that, a line-by-line check gives the errors `tobj` does not
 //! (or would give without a line): faces with fewer than three vertices, face indices that
-//! are 0 or refer to vertices not yet defined, NaN or infinite coordinates, colour statements
+//! are 0 or refer to vertices, texture coordinates or normals not yet defined, NaN or
+//! infinite coordinates, `vt` without two numbers, `vn` without three, colour statements
 //! without three numbers, a `usemtl` naming a material no MTL defines. Polygons are
 //! triangulated as fans `(v₀, vᵢ, vᵢ₊₁)`; points (`p`) and lines (`l`) are not surfaces and are
-//! skipped. Vertices are never merged. In [`load_obj`] each model lists the vertices its faces
-//! use, in first-use order (`tobj`'s layout); the mesh of the TOML format's `mesh` key keeps
-//! the file's own layout: every `v` in file order, faces by their indices, so that a mesh
-//! written by [`crate::write_toml`] reads back identical.
+//! skipped. Positions are never merged.
 //!
-//! The MTL mapping is documented on [`load_obj`].
+//! **Vertex attributes.** `vn` are the mesh's shading normals and `vt` its texture
+//! coordinates, stored as `(u, 1 − v)` (OBJ's v runs up the image, strahl's down). In
+//! [`load_obj`] each model has one vertex per distinct `v/vt/vn` corner of its faces, in
+//! first-use order (`tobj`'s single-index layout). The mesh of the TOML format's `mesh` key
+//! keeps the file's own layout where the corners allow it (every `v` in file order, faces by
+//! their indices; each corner's `vt` and `vn`, if any, of its `v`'s index, as
+//! [`crate::write_toml`] writes them), so that a written mesh reads back identical; otherwise
+//! it has one vertex per distinct corner too. An attribute that some corners of a model (or
+//! of the TOML mesh) give and others do not is dropped for it. Vertex colours (`v x y z r g
+//! b`) are not read.
+//!
+//! The MTL mapping, texture maps included, is documented on [`load_obj`].
 
 use std::cell::RefCell;
 use std::io::{BufRead, Read};
 use std::path::{Path, PathBuf};
 
-use glam::Vec3;
-use strahl_scene::{Camera, Material, Mesh, ObjectDesc, Scene};
+use glam::{Vec2, Vec3};
+use strahl_scene::{
+    Camera, Filter, Maps, Material, Mesh, ObjectDesc, Scene, SceneBuilder, TextureId,
+};
 
 use crate::LoadError;
 use crate::error::read_file;
 
 mod mtl;
-use mtl::{check_mtl, material};
+mod scan;
+use mtl::{MapFile, MapFiles, check_mtl, map_files, material};
+use scan::{Scan, scan_obj};
 
 /// The name and material given to OBJ models without a material: a Lambertian grey, ρ = 0.5.
 pub const DEFAULT_MATERIAL: (&str, Material) = (
@@ -39,6 +52,11 @@ pub const DEFAULT_MATERIAL: (&str, Material) = (
         ior: 1.0,
         gloss: 0.0,
         emission: Vec3::ZERO,
+        maps: Maps {
+            diffuse: None,
+            specular: None,
+            emission: None,
+        },
     },
 );
 
@@ -65,14 +83,36 @@ pub const OBJ_RESOLUTION: [u32; 2] = [512, 512];
 /// Always: `Ni` → ior (default 1, must be > 0), `Ke` → emission (≥ 0); absent colours are 0.
 /// Values are checked, not clamped: `Kd` must lie in [0, 1), `Ks`, `Tf`, `d` and `Tr` in
 /// [0, 1], `Ns` ≥ 0, `illum` in 0–10, all finite. `Ka` (strahl's ambient term is the scene's
-/// `ambient · diffuse`), texture maps and unknown statements are ignored. A model without a
-/// material gets [`DEFAULT_MATERIAL`], a grey of ρ = 0.5.
+/// `ambient · diffuse`) and unknown statements are ignored. A model without a material gets
+/// [`DEFAULT_MATERIAL`], a grey of ρ = 0.5.
+///
+/// # Texture maps
+///
+/// | MTL | strahl |
+/// | --- | --- |
+/// | `map_Kd file` | [`Maps::diffuse`]: ρ(uv) = `Kd` ⊙ T(uv) (the MTL convention: the map multiplies `Kd`); without `Kd`, `Kd` = 0.999 (ρ < 1) |
+/// | `map_Ks file` | [`Maps::specular`]: kₛ(uv) = `Ks` ⊙ T(uv); without `Ks`, `Ks` = 1; it multiplies the Phong kₛ, so it has no effect under `illum` 0, 1 and 3–9 (where kₛ is 0) |
+/// | `map_Ke file` | [`Maps::emission`]: L_e(uv) = `Ke` ⊙ T(uv); without `Ke`, `Ke` = 1 |
+/// | `map_d`, `map_Bump`, `bump`, `norm`, `disp`, `decal`, `refl`, `map_Ka`, `map_Ns` | not read (their files are not opened): surfaces are opaque and shaded by their mesh normals |
+///
+/// The keys are matched in any case (`map_kd`). Files are relative to the MTL file's folder
+/// (a `\` in a name that does not exist is read as `/`), decoded as PNG or JPEG by content
+/// ([`crate::texture`]), as sRGB colour, with [`Filter::Trilinear`] (mip-mapped) and
+/// [`Wrap::Repeat`](strahl_scene::Wrap::Repeat), or [`Wrap::Clamp`](strahl_scene::Wrap::Clamp)
+/// with the option `-clamp on`. The options `-blendu`, `-blendv`, `-bm`, `-boost`, `-cc`,
+/// `-imfchan`, `-mm`, `-o`, `-s`, `-t` and `-texres` are accepted and ignored (no texture
+/// offset or scale: the map covers uv [0, 1]² once); another option is an error. An image
+/// file used by several maps (with the same wrap mode) is loaded once and is one scene
+/// texture, named by its file name.
 ///
 /// # Errors
 /// [`LoadError::Io`] if the OBJ or an MTL file it names cannot be read; [`LoadError::Limits`]
 /// if one is too large; [`LoadError::Syntax`] (with the line) for a statement that cannot be
 /// parsed; [`LoadError::Invalid`] for a value out of range (the table is `line N` or
-/// `newmtl NAME`, the key the statement); [`LoadError::Scene`] if there is no surface.
+/// `newmtl NAME`, the key the statement) or an unknown texture option; for a texture map's
+/// image the errors of [`crate::texture::load_texture`], naming the image file, the map and
+/// the material; [`LoadError::Scene`] if there is no surface, or for a NaN texture
+/// coordinate (naming the object).
 pub fn load_obj(path: impl AsRef<Path>) -> Result<Scene, LoadError> {
     let path = path.as_ref();
     let parsed = parse(path, true)?;
@@ -85,6 +125,7 @@ pub fn load_obj(path: impl AsRef<Path>) -> Result<Scene, LoadError> {
         OBJ_RESOLUTION[1],
     ));
     let mut names: Vec<String> = Vec::new();
+    let mut textures = Textures::default();
     let context = format!("material library of {}", path.display());
     for (file, m) in &parsed.materials {
         let table = format!("newmtl {}", m.name);
@@ -93,7 +134,10 @@ pub fn load_obj(path: impl AsRef<Path>) -> Result<Scene, LoadError> {
             return Err(with_context(e, &context));
         }
         names.push(m.name.clone());
-        let mapped = material(file, m).map_err(|e| with_context(e, &context))?;
+        let ctx = |e| with_context(e, &context);
+        let files = map_files(file, m).map_err(ctx)?;
+        let mut mapped = material(file, m, &files).map_err(ctx)?;
+        mapped.maps = textures.maps(&mut builder, &table, file, &files)?;
         builder = builder.material(m.name.clone(), mapped);
     }
     let mut default = None;
@@ -125,16 +169,60 @@ pub fn load_obj(path: impl AsRef<Path>) -> Result<Scene, LoadError> {
     scene.with_camera(camera).map_err(scene_err)
 }
 
-/// Loads the OBJ file `path` as one mesh, for the `mesh` key of the TOML format: every `v` in
-/// file order (also those no face uses) and every face (of all objects and groups, polygons
-/// fan-triangulated) by its indices; the file is parsed by `tobj` too, so that it is accepted
-/// or rejected as by [`load_obj`]. Its MTL files are not read.
+/// The textures of the MTL maps, each image file (with its wrap mode) loaded once.
+#[derive(Default)]
+struct Textures {
+    loaded: std::collections::HashMap<(PathBuf, strahl_scene::Wrap), TextureId>,
+}
+
+impl Textures {
+    /// The maps of a material's MTL entry `table` of file `mtl`, the images (sRGB, mip-mapped)
+    /// added to `builder` on first use; errors name the image and the entry.
+    fn maps(
+        &mut self,
+        builder: &mut SceneBuilder,
+        table: &str,
+        mtl: &Path,
+        files: &MapFiles,
+    ) -> Result<Maps, LoadError> {
+        let mut load = |map: &Option<MapFile>| -> Result<Option<TextureId>, LoadError> {
+            let Some(map) = map else { return Ok(None) };
+            let key = (map.file.clone(), map.wrap);
+            if let Some(&id) = self.loaded.get(&key) {
+                return Ok(Some(id));
+            }
+            let context = format!("{} of {table} in {}", map.key, mtl.display());
+            let texture = crate::texture::load_texture(&map.file, true)
+                .map_err(|e| with_context(e, &context))?
+                .with_wrap(map.wrap)
+                .with_filter(Filter::Trilinear);
+            let name = map.file.file_name().map_or_else(
+                || map.file.display().to_string(),
+                |n| n.to_string_lossy().into_owned(),
+            );
+            let id = builder.add_texture(name, texture);
+            self.loaded.insert(key, id);
+            Ok(Some(id))
+        };
+        Ok(Maps {
+            diffuse: load(&files.diffuse)?,
+            specular: load(&files.specular)?,
+            emission: load(&files.emission)?,
+        })
+    }
+}
+
+/// Loads the OBJ file `path` as one mesh, for the `mesh` key of the TOML format: every face
+/// (of all objects and groups, polygons fan-triangulated), with its normals and texture
+/// coordinates, in the layout of the [module docs](self) (the file's own where it can); the
+/// file is parsed by `tobj` too, so that it is accepted or rejected as by [`load_obj`]. Its
+/// MTL files are not read.
 ///
 /// # Errors
 /// As [`load_obj`], without the MTL errors.
 pub(crate) fn load_obj_mesh(path: &Path) -> Result<Mesh, LoadError> {
     let parsed = parse(path, false)?;
-    Ok(Mesh::new(parsed.scan.positions, parsed.scan.faces))
+    Ok(parsed.scan.mesh())
 }
 
 /// What `tobj` read: the models, and the materials with the MTL file of each.
@@ -176,7 +264,7 @@ fn parse(path: &Path, with_materials: bool) -> Result<Parsed, LoadError> {
     };
     let options = tobj::LoadOptions {
         triangulate: true,
-        single_index: false,
+        single_index: true,
         ignore_points: true,
         ignore_lines: true,
     };
@@ -232,7 +320,10 @@ type MtlMaterials = (
     std::collections::HashMap<String, usize>,
 );
 
-/// The scene model's mesh of a `tobj` model, with finite positions.
+/// The scene model's mesh of a `tobj` model (single-index: one vertex per distinct corner),
+/// with finite positions, its normals, and its texture coordinates with v flipped (`1 − v`:
+/// OBJ's v runs up, strahl's down). An attribute that only some corners give (then `tobj`
+/// gives fewer values than vertices) is dropped.
 fn mesh(path: &Path, object: &str, m: &tobj::Mesh) -> Result<Mesh, LoadError> {
     let positions: Vec<Vec3> = m
         .positions
@@ -252,122 +343,22 @@ fn mesh(path: &Path, object: &str, m: &tobj::Mesh) -> Result<Mesh, LoadError> {
         .chunks_exact(3)
         .map(|f| [f[0], f[1], f[2]])
         .collect();
-    Ok(Mesh::new(positions, indices))
-}
-
-/// The geometry of an OBJ file in file order, and its `usemtl` statements.
-#[derive(Default)]
-struct Scan {
-    /// Every `v`, in file order (divided by `w` where one is given).
-    positions: Vec<Vec3>,
-    /// Every face, fan-triangulated, by 0-based index into `positions`.
-    faces: Vec<[u32; 3]>,
-    /// The `usemtl` statements: (line, material name).
-    uses: Vec<(usize, String)>,
-}
-
-/// Reads the positions and faces in file order and checks what `tobj` does not check (or
-/// would not report with a line).
-fn scan_obj(path: &Path, text: &str) -> Result<Scan, LoadError> {
-    let mut counts = [0usize; 3]; // v, vt, vn defined so far
-    let mut scan = Scan::default();
-    for (i, line) in text.lines().enumerate() {
-        let n = i + 1;
-        let mut words = line.split_whitespace();
-        match words.next() {
-            Some("v") => {
-                counts[0] += 1;
-                let words: Vec<&str> = words.collect();
-                let parsed: Option<Vec<f32>> = words.iter().map(|w| w.parse().ok()).collect();
-                let p = match parsed {
-                    Some(p) if p.len() == 3 || p.len() == 6 => Vec3::new(p[0], p[1], p[2]),
-                    Some(p) if p.len() == 4 && p[3] != 0.0 => Vec3::new(p[0], p[1], p[2]) / p[3],
-                    _ => {
-                        return Err(syntax(
-                            path,
-                            n,
-                            "`v` needs three numbers x y z (and an optional w ≠ 0 or r g b)",
-                        ));
-                    }
-                };
-                if !p.is_finite() {
-                    return Err(invalid(
-                        path,
-                        &format!("line {n}"),
-                        "v",
-                        format!("the vertex `{}` is not finite", words.join(" ")),
-                    ));
-                }
-                scan.positions.push(p);
-            }
-            Some("vt") => counts[1] += 1,
-            Some("vn") => counts[2] += 1,
-            Some("f") => {
-                let corners: Vec<&str> = words.collect();
-                if corners.len() < 3 {
-                    return Err(syntax(path, n, "a face needs at least three vertices"));
-                }
-                let mut face = Vec::with_capacity(corners.len());
-                for c in corners {
-                    face.push(corner(path, n, c, counts)?);
-                }
-                scan.faces
-                    .extend((2..face.len()).map(|k| [face[0], face[k - 1], face[k]]));
-            }
-            Some("usemtl") => {
-                let name = line.trim().get(6..).unwrap_or("").trim();
-                if name.is_empty() {
-                    return Err(syntax(path, n, "`usemtl` needs a material name"));
-                }
-                scan.uses.push((n, name.to_string()));
-            }
-            _ => {}
-        }
+    let mut mesh = Mesh::new(positions, indices);
+    if m.normals.len() == 3 * mesh.positions.len() {
+        mesh.normals = m
+            .normals
+            .chunks_exact(3)
+            .map(|n| Vec3::new(n[0], n[1], n[2]))
+            .collect();
     }
-    if scan.positions.len() > u32::MAX as usize {
-        return Err(LoadError::Limits {
-            path: path.to_path_buf(),
-            what: "vertices".into(),
-            value: scan.positions.len() as u64,
-            limit: u64::from(u32::MAX),
-        });
+    if m.texcoords.len() == 2 * mesh.positions.len() {
+        mesh.uvs = m
+            .texcoords
+            .chunks_exact(2)
+            .map(|t| Vec2::new(t[0], 1.0 - t[1]))
+            .collect();
     }
-    Ok(scan)
-}
-
-/// Checks one face corner `v`, `v/vt`, `v//vn` or `v/vt/vn` of line `n` against the numbers of
-/// positions, texture coordinates and normals defined before it; returns the 0-based vertex.
-fn corner(path: &Path, n: usize, corner: &str, counts: [usize; 3]) -> Result<u32, LoadError> {
-    let parts: Vec<&str> = corner.split('/').collect();
-    if parts.len() > 3 || parts[0].is_empty() {
-        return Err(syntax(path, n, format!("malformed face vertex `{corner}`")));
-    }
-    let mut vertex = 0;
-    let kinds = ["vertex", "texture coordinate", "normal"];
-    for (j, ((part, count), what)) in parts.iter().zip(counts).zip(kinds).enumerate() {
-        if part.is_empty() {
-            continue;
-        }
-        let Ok(k) = part.parse::<i64>() else {
-            return Err(syntax(path, n, format!("malformed face vertex `{corner}`")));
-        };
-        if k == 0 || k.unsigned_abs() > count as u64 {
-            return Err(invalid(
-                path,
-                &format!("line {n}"),
-                "f",
-                format!(
-                    "`{corner}` refers to {what} {k}, but {count} {what}(s) precede it \
-                     (OBJ indices start at 1; negative ones count back)"
-                ),
-            ));
-        }
-        if j == 0 {
-            let index = if k > 0 { k - 1 } else { count as i64 + k };
-            vertex = index as u32;
-        }
-    }
-    Ok(vertex)
+    Ok(mesh)
 }
 
 /// A `tobj` error with the file and the line it was read at.

@@ -11,6 +11,13 @@
 //!
 //! An object is placed by `p ↦ translate + scale ⊙ p` (the scale first, then the
 //! translation); its `motion` is the displacement from shutter open to shutter close.
+//!
+//! A material's `diffuse_texture`, `specular_texture` and `emission_texture` are PNG or JPEG
+//! files (relative to the scene file, sRGB, repeated, mip-mapped; each file loaded once) that
+//! multiply `diffuse`, `specular` and `emission`; a texture whose colour key is absent gets
+//! that colour 1 (diffuse 0.999, as ρ < 1). A mesh object's `normals` is `"file"` (the
+//! default: the mesh file's `vn`), `"flat"` (none) or `"smooth"`
+//! ([`Mesh::smoothed`](strahl_scene::Mesh::smoothed) by `crease_angle` degrees, default 30).
 
 use std::path::{Path, PathBuf};
 
@@ -22,9 +29,11 @@ use crate::LoadError;
 use crate::error::read_file;
 use crate::obj::with_context;
 
+mod maps;
 mod table;
 mod write;
 
+use maps::{TEXTURE_KEYS, Textures};
 use table::{Tbl, describe};
 pub use write::write_toml;
 
@@ -49,6 +58,9 @@ const MATERIAL_KEYS: &[&str] = &[
     "ior",
     "gloss",
     "emission",
+    "diffuse_texture",
+    "specular_texture",
+    "emission_texture",
 ];
 const OBJECT_KEYS: &[&str] = &[
     "name",
@@ -58,6 +70,8 @@ const OBJECT_KEYS: &[&str] = &[
     "translate",
     "scale",
     "motion",
+    "normals",
+    "crease_angle",
 ];
 const SPHERE_KEYS: &[&str] = &["center", "radius"];
 const LIGHT_KEYS: &[&str] = &["type", "position", "intensity"];
@@ -139,9 +153,13 @@ pub fn parse_toml(text: &str, path: impl AsRef<Path>) -> Result<Scene, LoadError
     let camera = camera(&Tbl::new(path, "camera", camera_table))?;
     let mut builder = Scene::builder().camera(camera);
 
-    let materials = materials(&top, text)?;
-    let names: Vec<&str> = materials.iter().map(|(n, _)| n.as_str()).collect();
     let base = path.parent().unwrap_or(Path::new(""));
+    let mut textures = Textures {
+        base,
+        loaded: Default::default(),
+    };
+    let materials = materials(&top, text, &mut textures, &mut builder)?;
+    let names: Vec<&str> = materials.iter().map(|(n, _)| n.as_str()).collect();
     let mut objects: Vec<String> = Vec::new();
     for (i, t) in array_of_tables(&top, "object")?.into_iter().enumerate() {
         let desc = object(path, base, i, t, &names, &objects)?;
@@ -289,7 +307,12 @@ fn resolution(t: &Tbl<'_>) -> Result<[u32; 2], LoadError> {
 }
 
 /// The `[material.NAME]` tables, in the order they appear in the file.
-fn materials(top: &Tbl<'_>, text: &str) -> Result<Vec<(String, Material)>, LoadError> {
+fn materials(
+    top: &Tbl<'_>,
+    text: &str,
+    textures: &mut Textures<'_>,
+    builder: &mut strahl_scene::SceneBuilder,
+) -> Result<Vec<(String, Material)>, LoadError> {
     let Some(all) = top.table("material")? else {
         return Ok(Vec::new());
     };
@@ -308,7 +331,9 @@ fn materials(top: &Tbl<'_>, text: &str) -> Result<Vec<(String, Material)>, LoadE
                 ));
             }
         };
-        out.push((name, material(&t)?));
+        let mut m = material(&t)?;
+        m.maps = textures.maps(&t, builder)?;
+        out.push((name, m));
     }
     Ok(out)
 }
@@ -353,15 +378,31 @@ fn material(t: &Tbl<'_>) -> Result<Material, LoadError> {
     if ior <= 0.0 {
         return Err(t.err("ior", format!("{ior} is not positive")));
     }
+    // A texture without its colour: the colour defaults to (nearly) one, so that the texture
+    // alone shows (ρ stays below 1).
+    let textured = |colour: &str, default: Vec3, one: f32| {
+        let texture = TEXTURE_KEYS.iter().find(|(_, c)| *c == colour);
+        match texture {
+            Some((key, _)) if t.get(key).is_some() => Vec3::splat(one),
+            _ => default,
+        }
+    };
     Ok(Material {
-        diffuse: t.rgb("diffuse", 1.0, true)?.unwrap_or(d.diffuse),
-        specular: t.rgb("specular", 1.0, false)?.unwrap_or(d.specular),
+        diffuse: t
+            .rgb("diffuse", 1.0, true)?
+            .unwrap_or(textured("diffuse", d.diffuse, 0.999)),
+        specular: t
+            .rgb("specular", 1.0, false)?
+            .unwrap_or(textured("specular", d.specular, 1.0)),
         shininess: scalar("shininess", d.shininess)?,
         mirror: t.rgb("mirror", 1.0, false)?.unwrap_or(d.mirror),
         transmission: t.rgb("transmission", 1.0, false)?.unwrap_or(d.transmission),
         ior,
         gloss: scalar("gloss", d.gloss)?,
-        emission: t.rgb("emission", inf, false)?.unwrap_or(d.emission),
+        emission: t
+            .rgb("emission", inf, false)?
+            .unwrap_or(textured("emission", d.emission, 1.0)),
+        maps: d.maps,
     })
 }
 
@@ -426,9 +467,10 @@ fn object(
             if mesh.is_empty() {
                 return Err(t.err("mesh", format!("{} has no faces", full.display())));
             }
-            ObjectDesc::mesh(name, mesh, material)
+            ObjectDesc::mesh(name, maps::normals(&t, mesh)?, material)
         }
         (None, Some(_)) => {
+            maps::no_normals_on_spheres(&t)?;
             let s = t.required("sphere", t.table("sphere")?)?;
             let s = Tbl::new(path, format!("{}.sphere", t.name), s);
             s.check_keys(SPHERE_KEYS)?;

@@ -1,9 +1,48 @@
 //! The shared Cornell box loads exactly as its README describes, and equals the built-in
-//! preset that was made from the same numbers.
+//! preset that was made from the same numbers (which has no shading normals: the files' `vn`
+//! are the faces' own normals, read as flat shading normals).
 
 use glam::Vec3;
 use strahl_io::load_toml;
-use strahl_scene::{Shape, presets};
+use strahl_scene::{ObjectDesc, Scene, Shape, presets};
+
+/// `scene` without its shading normals, after checking that each is its face's normal (the
+/// files' flat shading).
+fn flat(scene: Scene) -> Scene {
+    let mut b = Scene::builder().camera(*scene.camera());
+    for (name, m) in scene.materials() {
+        b = b.material(name.clone(), *m);
+    }
+    for o in scene.objects() {
+        let Shape::Mesh(m) = &o.shape else {
+            panic!("{} is not a mesh", o.name)
+        };
+        assert_eq!(m.normals.len(), m.positions.len(), "{}", o.name);
+        for (f, face) in m.indices.iter().enumerate() {
+            let n = m.triangle(f).normal().unwrap();
+            for &v in face {
+                let d = (m.normals[v as usize] - n).abs().max_element();
+                assert!(
+                    d < 1e-6,
+                    "{}: face {f}: {} vs {n}",
+                    o.name,
+                    m.normals[v as usize]
+                );
+            }
+        }
+        let mut mesh = m.clone();
+        mesh.normals.clear();
+        let material = scene.materials()[o.material].0.clone();
+        b = b.object(ObjectDesc::mesh(o.name.clone(), mesh, material).moving(o.motion));
+    }
+    for l in scene.lights() {
+        b = b.light(*l);
+    }
+    b.background(scene.background())
+        .ambient(scene.ambient())
+        .build()
+        .unwrap()
+}
 
 const SCENE: &str = concat!(
     env!("CARGO_MANIFEST_DIR"),
@@ -78,7 +117,7 @@ fn camera_as_given() {
 #[test]
 fn equals_the_preset() {
     let scene = load_toml(SCENE).unwrap();
-    assert_eq!(scene, presets::cornell_box());
+    assert_eq!(flat(scene), presets::cornell_box());
 }
 
 #[test]
@@ -90,14 +129,14 @@ fn thin_lens_variant() {
     assert!(scene.features().aperture);
     // Everything else is the pinhole scene's.
     let pinhole = presets::cornell_box();
-    assert_eq!(scene.with_camera(*pinhole.camera()).unwrap(), pinhole);
+    assert_eq!(flat(scene.with_camera(*pinhole.camera()).unwrap()), pinhole);
 }
 
 #[test]
 fn load_scene_dispatches_by_extension() {
     assert_eq!(
         strahl_io::load_scene(SCENE).unwrap(),
-        presets::cornell_box()
+        load_toml(SCENE).unwrap()
     );
     // A glTF goes to the glTF loader (here: the file is missing).
     let e = strahl_io::load_scene("model.GLTF").unwrap_err();

@@ -63,7 +63,7 @@ fn every_mtl_key_and_illum_model_maps_as_documented() {
         ),
         // illum 0, Ke: emission
         ("lamp", Material::emissive(v(10.0, 8.0, 6.0))),
-        // no illum: as 2; Ka and map_Kd ignored
+        // no illum: as 2; Ka and the maps strahl does not read ignored
         (
             "plain",
             Material::diffuse(v(0.2, 0.3, 0.4)).with_specular(s(0.1), 5.0),

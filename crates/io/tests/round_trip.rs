@@ -2,7 +2,7 @@
 
 use std::path::PathBuf;
 
-use glam::{Affine3A, Quat, Vec3};
+use glam::{Affine3A, Quat, Vec2, Vec3};
 use strahl_io::{load_toml, parse_toml, write_toml};
 use strahl_scene::{Camera, Light, Material, Mesh, ObjectDesc, Scene, Shape};
 
@@ -54,6 +54,16 @@ fn cube() -> Mesh {
     Mesh::new(positions, indices)
 }
 
+/// The cube smoothed everywhere (normals along the diagonals), with texture coordinates that
+/// tile beyond [0, 1].
+fn textured_cube() -> Mesh {
+    let m = cube().smoothed(180.0);
+    let uvs = (0..m.positions.len())
+        .map(|i| Vec2::new(i as f32 / 3.0 - 0.7, 2.5 - i as f32 * 0.37))
+        .collect();
+    m.with_uvs(uvs)
+}
+
 fn scene() -> Scene {
     let camera = Camera::new(
         Vec3::new(0.1, 2.0, -7.5),
@@ -74,6 +84,7 @@ fn scene() -> Scene {
         ior: 1.33,
         gloss: 120.0,
         emission: Vec3::new(0.0, 0.5, 1e-7),
+        ..Material::default()
     };
     Scene::builder()
         .camera(camera)
@@ -85,8 +96,13 @@ fn scene() -> Scene {
         .material("lamp", Material::emissive(Vec3::new(17.0, 12.0, 4.0)))
         .material("black", Material::default())
         .object(ObjectDesc::mesh("cube", cube(), "everything"))
+        .object(ObjectDesc::mesh(
+            "flat cube",
+            cube().smoothed(30.0),
+            "black",
+        ))
         .object(
-            ObjectDesc::mesh("moved \"cube\"", cube(), "glass pane")
+            ObjectDesc::mesh("moved \"cube\"", textured_cube(), "glass pane")
                 .transformed(Affine3A::from_scale_rotation_translation(
                     Vec3::new(0.3, 2.0, -1.0),
                     Quat::from_rotation_y(0.7),
@@ -128,13 +144,92 @@ fn written_and_read_back_is_equal() {
     let file = write_toml(&scene, &dir.0, "scene").unwrap();
     assert_eq!(file, dir.0.join("scene.toml"));
     let back = load_toml(&file).unwrap();
-    assert_eq!(back, scene);
+    // Shading normals come back to within an ulp (the scene normalises them again when it is
+    // built); everything else bit for bit.
+    assert_eq!(without_normals(&back), without_normals(&scene));
+    for (a, b) in back.objects().iter().zip(scene.objects()) {
+        if let (Shape::Mesh(a), Shape::Mesh(b)) = (&a.shape, &b.shape) {
+            assert_eq!(a.normals.len(), b.normals.len());
+            for (n, m) in a.normals.iter().zip(&b.normals) {
+                assert!(
+                    (*n - *m).abs().max_element() <= 2.0 * f32::EPSILON,
+                    "{n} vs {m}"
+                );
+            }
+        }
+    }
+    assert!(back.objects().iter().any(|o| match &o.shape {
+        Shape::Mesh(m) => m.has_uvs() && m.has_normals(),
+        Shape::Sphere(_) => false,
+    }));
     // And once more: writing what was read gives the same files.
     let dir2 = TempDir::new("round-trip-2");
     let file2 = write_toml(&back, &dir2.0, "scene").unwrap();
     assert_eq!(
         std::fs::read_to_string(&file).unwrap(),
         std::fs::read_to_string(&file2).unwrap()
+    );
+}
+
+/// `scene` with its meshes' shading normals removed.
+fn without_normals(scene: &Scene) -> Scene {
+    let mut b = Scene::builder().camera(*scene.camera());
+    for (name, m) in scene.materials() {
+        b = b.material(name.clone(), *m);
+    }
+    for o in scene.objects() {
+        let shape = match &o.shape {
+            Shape::Mesh(m) => Shape::Mesh(Mesh {
+                normals: Vec::new(),
+                ..m.clone()
+            }),
+            s => s.clone(),
+        };
+        let material = scene.materials()[o.material].0.clone();
+        b = b.object(ObjectDesc {
+            name: o.name.clone(),
+            shape,
+            material,
+            transform: Affine3A::IDENTITY,
+            motion: o.motion,
+        });
+    }
+    for l in scene.lights() {
+        b = b.light(*l);
+    }
+    b.background(scene.background())
+        .ambient(scene.ambient())
+        .build()
+        .unwrap()
+}
+
+#[test]
+fn what_the_format_cannot_hold_is_refused() {
+    let dir = TempDir::new("round-trip-refused");
+    let mut b = strahl_scene::presets::cornell_box().to_builder();
+    let t = b.add_texture("red", strahl_scene::Texture::constant(glam::Vec4::ONE));
+    let scene = b
+        .material(
+            "painted",
+            Material::diffuse(Vec3::splat(0.5)).with_diffuse_map(t),
+        )
+        .build()
+        .unwrap();
+    let e = write_toml(&scene, &dir.0, "scene").unwrap_err();
+    assert!(matches!(e, strahl_io::LoadError::Unsupported { .. }), "{e}");
+    assert!(e.to_string().contains("\"painted\" has textures"), "{e}");
+    assert!(!dir.0.join("scene.toml").exists());
+    let colours = Mesh::new(vec![Vec3::ZERO, Vec3::X, Vec3::Y], vec![[0, 1, 2]])
+        .with_colors(vec![glam::Vec4::ONE; 3]);
+    let scene = strahl_scene::presets::cornell_box()
+        .to_builder()
+        .object(ObjectDesc::mesh("tinted", colours, "white"))
+        .build()
+        .unwrap();
+    let e = write_toml(&scene, &dir.0, "scene").unwrap_err();
+    assert!(
+        e.to_string().contains("\"tinted\" has vertex colours"),
+        "{e}"
     );
 }
 

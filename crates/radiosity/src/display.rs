@@ -5,6 +5,19 @@
 //! rasterizer's baked shading interpolates them ([`render`]). A vertex's radiance is the
 //! area-weighted mean of its patches' `Lₚ = Bₚ/π` ([`PatchMesh::vertex_values`]).
 //!
+//! **Textures.** The solution is computed with each patch's *mean* reflectance and emission
+//! over its area ([the mesh docs](crate::mesh#textured-surfaces-and-vertex-colours)), and the
+//! display shows those radiosities as they are, interpolated between vertices: texture detail
+//! smaller than a patch is lost (the image shows the texture blurred to the patch size), but
+//! the energy is right, each patch reflecting exactly the power `ρ̄ₚ Hₚ Aₚ` that the textured
+//! surface reflects under the patch's (uniform) irradiance `Hₚ`. The alternative, modulating
+//! per pixel (the interpolated reflected radiosity divided by `ρ̄ₚ`, times `ρ(uv)` at the
+//! pixel), needs the rasterizer's baked shading to look up a texture per pixel, which
+//! [`strahl_raster::Shading::Baked`] cannot (it interpolates given colours only): it would take
+//! a change to `strahl-raster`, not made here. The facade's radiosity + ray tracing pipeline
+//! (`strahl::combined`) keeps the detail: it hands the indirect *irradiance* to the tracer,
+//! which multiplies it by the textured `ρ(uv)` at each hit.
+//!
 //! [`write_ply`] writes the solved mesh as ASCII PLY with vertex colours, which any mesh
 //! viewer shows: 8-bit sRGB colours (radiance × `exposure`, clamped) and the linear radiance
 //! as float properties `radiance_r`, `radiance_g`, `radiance_b`.

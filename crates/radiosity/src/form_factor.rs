@@ -347,6 +347,11 @@ fn area_weighted(f: &CsrMatrix<f32>, areas: &[f32]) -> CsrMatrix<f32> {
 /// already, and — unlike `(AᵢFᵢⱼ + AⱼFⱼᵢ)/(2Aᵢ)` — never amplifying the noise of a large
 /// patch's row into a tiny patch's. Rows of zero-area patches become zero.
 ///
+/// A form factor cannot exceed 1, but the average can where a tiny patch faces a large one
+/// closely (`Fᵢⱼ ≈ 1`) and the large one's noisy estimate `Fⱼᵢ` is above its true `Aᵢ/Aⱼ`:
+/// such a pair is scaled down together until the larger of `Fᵢⱼ`, `Fⱼᵢ` is 1, which keeps it
+/// reciprocal (a real asset, a tessellated sphere standing on a floor, met this).
+///
 /// # Panics
 /// If `areas.len()` is not the matrix's size.
 #[must_use]
@@ -359,7 +364,9 @@ pub fn enforce_reciprocity(f: &CsrMatrix<f32>, areas: &[f32]) -> CsrMatrix<f32> 
         for (&j, v) in cols.iter().zip(values) {
             let sum = ai + areas[j];
             *v = if ai > 0.0 && sum > 0.0 {
-                *v * areas[j] / sum
+                let f = *v * areas[j] / sum;
+                let larger = *v * ai.max(areas[j]) / sum;
+                if larger > 1.0 { f / larger } else { f }
             } else {
                 0.0
             };

@@ -15,6 +15,60 @@
 //! surface as Lambertian) and its emission the exitance `E = π L_e` of the material's radiance.
 //! Patches are one-sided: they emit and receive on the side their normal (by the right-hand
 //! rule of the winding) faces.
+//!
+//! # Textured surfaces and vertex colours
+//!
+//! Where a material's diffuse or emission map, or a mesh's vertex colours, vary over a surface
+//! (the formulas of [`strahl_scene::material`]: `ρ(uv) = min(ρ ⊙ T_d(uv) ⊙ c, 0.999)`,
+//! `L_e(uv) = L_e ⊙ T_e(uv)`), a patch takes the *average* over its area, integrated, not
+//! sampled at a point:
+//!
+//! ```text
+//! ρₚ = min(ρ ⊙ T̄_d ⊙ c̄, 0.999),   Eₚ = π L_e ⊙ T̄_e,
+//! T̄ = (1/Aₚ) ∫ₚ T(uv(x)) dA = Σₖ Aₖ T̄ₖ / Σₖ Aₖ,   c̄ = Σₖ Aₖ (c₀ + c₁ + c₂)ₖ/3 / Σₖ Aₖ
+//! ```
+//!
+//! over the pieces `k` of the patch (below), `Aₖ` their world areas, `T̄ₖ` the exact mean of
+//! the texture's nearest (piecewise-constant) reconstruction, with its wrap mode, over the
+//! piece's uv triangle ([`strahl_scene::Texture::triangle_average`]), and `(c₀, c₁, c₂)ₖ` the
+//! colours at the piece's corners: a linearly interpolated colour's mean over a triangle is
+//! the mean of its three vertex values, exactly.
+//!
+//! - **Where the uv come from.** Patches subdivide the input faces, so every patch vertex lies
+//!   on its face and takes the face's uv and colour by its barycentrics there (a face's uv are
+//!   affine over it). A triangle's `k²` sub-triangles lie inside it: one piece each. A quad's
+//!   grid cells do not respect its diagonal `a c` (the cells are bilinear, and `m ≠ n` cells
+//!   straddle it), and the two faces `(a, b, c)`, `(a, c, d)` may carry different affine uv
+//!   maps (a uv seam along the diagonal, or a quad textured non-affinely): each of a cell's two
+//!   triangles is therefore clipped by the diagonal, and each part is interpolated in its own
+//!   face, which is exact where assigning each patch *vertex* to a face would not be. Inside
+//!   one face uv is affine, so a piece's uv area is a fixed multiple of its world area and the
+//!   uv-area-weighted mean equals the world-area-weighted one; across the two faces of a quad
+//!   only the world areas are right, and they are used. A nearly planar quad's (within 0.8°)
+//!   cell corners are projected onto the face for their barycentrics.
+//! - **Spheres** are tessellated; a patch vertex takes [`strahl_geometry::Sphere::uv`] of its
+//!   direction from the centre, `(φ/2π, θ/π)` about +z. A patch straddling the seam (its `u`
+//!   spanning more than ½) is unwrapped (1 added to the small `u`), split at `u = 1` and the
+//!   part beyond shifted back by one period, which is exact for every wrap mode; a vertex at a
+//!   pole, where `u` is undefined, becomes the segment from its neighbours' `u` (the edges
+//!   there are meridians). This stays an approximation: uv is not affine over a sphere's
+//!   patch, and uv area is not the sphere's area element `sin θ dθ dφ`.
+//! - **Products of means.** `T̄_d ⊙ c̄` is not the mean of `T_d ⊙ c` when both vary over a
+//!   patch (their covariance is missing); it is exact when only one of them varies (or
+//!   neither). Likewise the clamp to 0.999 is taken of the mean: where a bright texture
+//!   exceeds it pointwise, `min(mean, 0.999)` is at least the mean of the clamped values.
+//! - The texture means use the nearest reconstruction, whatever the texture's filter: over a
+//!   patch a bilinear filter's mean differs from it only near texel edges, and over a whole
+//!   period not at all. A textured surface without texture coordinates takes the texture's
+//!   mean over a period ([`strahl_scene::Texture::average`]), as the scene does. Specular
+//!   maps do not matter (radiosity is diffuse).
+//! - A textured emitter that reflects nothing is subdivided like any other surface (its
+//!   emission varies over each face).
+//! - Without diffuse or emission maps (that matter: a map on ρ = 0 or L_e = 0 does not) and
+//!   without vertex colours, a patch has the material's `ρ` and `E` exactly as they are, and
+//!   nothing of this is computed.
+//!
+//! How a solution with textures is displayed is in [`crate::display`].
 
 use std::ops::Range;
 
@@ -24,6 +78,10 @@ use strahl_raster::front::tessellate;
 use strahl_scene::{Mesh, ObjectDesc, Scene, Shape};
 
 use crate::RadiosityError;
+
+mod average;
+
+use average::{Face, Surface};
 
 /// The most patches a mesh may have: 2¹⁸. Ray-cast rows hold up to one entry per ray, so the
 /// matrix at 1024 rays per patch stays within ~2.7·10⁸ entries (a few GiB); the O(n²) methods
@@ -92,9 +150,12 @@ pub struct PatchMesh {
     pub positions: Vec<Vec3>,
     /// The patches.
     pub patches: Vec<Patch>,
-    /// Diffuse reflectance ρ per patch, each channel in [0, 1).
+    /// Diffuse reflectance ρ per patch, each channel in [0, 1): the mean over the patch where
+    /// textures or vertex colours vary (see the [module
+    /// docs](self#textured-surfaces-and-vertex-colours)).
     pub reflectance: Vec<Vec3>,
-    /// Emitted exitance E = π L_e per patch (W/m² per channel).
+    /// Emitted exitance E = π L_e per patch (W/m² per channel), the mean over the patch where
+    /// an emission map varies.
     pub emission: Vec<Vec3>,
     /// The vertices of each object of the scene, in order.
     pub object_vertices: Vec<Range<u32>>,
@@ -110,8 +171,10 @@ impl PatchMesh {
     /// [`RadiosityError::Meshing`] for a non-finite or non-positive `max_edge`, a patch count
     /// of 0 or more than
     /// [`MAX_PATCHES`] patches; [`RadiosityError::Reflectance`] for a diffuse reflectance of 1
-    /// or more (the system would not converge); [`RadiosityError::Emission`] for a negative or
-    /// non-finite emission.
+    /// or more (the system would not converge), or a patch's textured reflectance that is
+    /// negative or not finite; [`RadiosityError::Emission`] for a negative or non-finite
+    /// emission, also a patch's textured one (an unchecked [`strahl_scene::Texture::constant`]
+    /// can cause both).
     pub fn new(scene: &Scene, meshing: &Meshing) -> Result<Self, RadiosityError> {
         if *meshing == Meshing::PatchCount(0) {
             return Err(RadiosityError::Meshing("a patch count of 0".into()));
@@ -151,14 +214,20 @@ impl PatchMesh {
             }
             let start = mesh.positions.len() as u32;
             let before = mesh.patches.len();
-            // An emitter that reflects nothing has B = E, uniform: one patch per face.
-            let h = if e.max_element() > 0.0 && material.diffuse == Vec3::ZERO {
+            let surface = Surface::new(scene, material, &object.shape);
+            // An emitter that reflects nothing has B = E, uniform: one patch per face (unless
+            // an emission map varies E over it).
+            let h = if e.max_element() > 0.0
+                && material.diffuse == Vec3::ZERO
+                && !surface.as_ref().is_some_and(Surface::emission_varies)
+            {
                 f32::INFINITY
             } else {
                 h
             };
+            let mut faces = Vec::new();
             match &object.shape {
-                Shape::Mesh(m) => mesh.add_mesh(index as u32, m, h)?,
+                Shape::Mesh(m) => mesh.add_mesh(index as u32, m, h, &mut faces)?,
                 Shape::Sphere(_) => {
                     let t = tessellate(object, 16);
                     mesh.check_size(t.indices.len() as f32)?;
@@ -167,13 +236,43 @@ impl PatchMesh {
                     for f in &t.indices {
                         mesh.push(index as u32, f.map(|i| base + i), None);
                     }
+                    faces.push((before..mesh.patches.len(), Face::Triangle(0)));
                 }
             }
-            let added = mesh.patches.len() - before;
-            mesh.reflectance
-                .extend(std::iter::repeat_n(material.diffuse, added));
-            mesh.emission
-                .extend(std::iter::repeat_n(std::f32::consts::PI * e, added));
+            if let Some(surface) = surface {
+                for (patches, face) in faces {
+                    for i in patches {
+                        let means = surface.means(face, &mesh.polygon(i));
+                        let (rho, e) = surface.values(&means).map_err(|bad| match bad {
+                            (Some(rho), _) => {
+                                let (channel, value) = rho
+                                    .to_array()
+                                    .into_iter()
+                                    .enumerate()
+                                    .find(|(_, v)| !(v.is_finite() && *v >= 0.0))
+                                    .unwrap_or((0, rho.x));
+                                RadiosityError::Reflectance {
+                                    object: name.clone(),
+                                    channel,
+                                    value,
+                                }
+                            }
+                            (None, value) => RadiosityError::Emission {
+                                object: name.clone(),
+                                value,
+                            },
+                        })?;
+                        mesh.reflectance.push(rho);
+                        mesh.emission.push(e);
+                    }
+                }
+            } else {
+                let added = mesh.patches.len() - before;
+                mesh.reflectance
+                    .extend(std::iter::repeat_n(material.diffuse, added));
+                mesh.emission
+                    .extend(std::iter::repeat_n(std::f32::consts::PI * e, added));
+            }
             mesh.object_vertices
                 .push(start..mesh.positions.len() as u32);
         }
@@ -191,19 +290,29 @@ impl PatchMesh {
         Ok(())
     }
 
-    fn add_mesh(&mut self, object: u32, m: &Mesh, h: f32) -> Result<(), RadiosityError> {
+    /// Meshes `m`'s faces, recording the patches each one (or each quad) became in `faces`.
+    fn add_mesh(
+        &mut self,
+        object: u32,
+        m: &Mesh,
+        h: f32,
+        faces: &mut Vec<(Range<usize>, Face)>,
+    ) -> Result<(), RadiosityError> {
         let mut f = 0;
         while f < m.len() {
             let t = m.indices[f].map(|i| m.positions[i as usize]);
+            let before = self.patches.len();
             if f + 1 < m.len() {
                 let u = m.indices[f + 1].map(|i| m.positions[i as usize]);
                 if let Some(quad) = as_quad(t, u) {
                     self.add_quad(object, quad, h)?;
+                    faces.push((before..self.patches.len(), Face::Quad(f)));
                     f += 2;
                     continue;
                 }
             }
             self.add_triangle(object, t, h)?;
+            faces.push((before..self.patches.len(), Face::Triangle(f)));
             f += 1;
         }
         Ok(())

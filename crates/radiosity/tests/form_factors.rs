@@ -234,3 +234,24 @@ fn raycast_with_exact_emitters() {
     assert!((fab - want).abs() <= 1e-5, "{fab}");
     assert!((fba - fab).abs() <= 1e-6, "{fba}");
 }
+
+/// A tiny patch facing a large one closely (`F₀₁ ≈ 1`) with a noisy `F₁₀` above its true
+/// `A₀/A₁`: the average would be above 1; the pair is scaled together so that the larger is
+/// exactly 1 and the pair stays reciprocal. Found by a glTF sphere standing on a floor.
+#[test]
+fn reciprocity_never_makes_a_form_factor_above_one() {
+    use nalgebra_sparse::{CooMatrix, CsrMatrix};
+    let areas = [1.0f32, 1000.0];
+    let mut coo = CooMatrix::new(2, 2);
+    coo.push(0, 1, 0.999);
+    coo.push(1, 0, 0.0025); // true value 0.001
+    let f = strahl_radiosity::enforce_reciprocity(&CsrMatrix::from(&coo), &areas);
+    let get = |i, j| match f.get_entry(i, j) {
+        Some(nalgebra_sparse::SparseEntry::NonZero(v)) => *v,
+        _ => 0.0,
+    };
+    // Unclamped: F₀₁ = 1000 · 1.0015 / 1001 = 1.0005.
+    assert!(get(0, 1) <= 1.0 && get(0, 1) > 0.9999, "{}", get(0, 1));
+    let (g01, g10) = (areas[0] * get(0, 1), areas[1] * get(1, 0));
+    assert!((g01 - g10).abs() <= 1e-6 * g01, "{g01} {g10}");
+}

@@ -228,18 +228,27 @@ pub struct ShadedMesh {
     pub indices: Vec<[u32; 3]>,
 }
 
-/// The triangles of `object`: a mesh with area-weighted vertex normals `Σ (v₁ − v₀) × (v₂ − v₀)`
-/// over the faces at a vertex, normalised; or a sphere as `rings` rings of `2 · rings` segments
-/// with the exact normals `(p − c)/r`.
+/// The triangles of `object`: a mesh with its own shading normals ([`strahl_scene::Mesh::normals`])
+/// or, where it has none (or a repaired zero one), area-weighted vertex normals
+/// `Σ (v₁ − v₀) × (v₂ − v₀)` over the faces at a vertex, normalised; or a sphere as `rings`
+/// rings of `2 · rings` segments with the exact normals `(p − c)/r`. A mesh keeps its vertex
+/// order, so the faces are the scene mesh's.
 #[must_use]
 pub fn tessellate(object: &Object, rings: u32) -> ShadedMesh {
     match &object.shape {
         Shape::Mesh(m) => {
             let mut normals = vec![Vec3::ZERO; m.positions.len()];
-            for f in 0..m.len() {
-                let cross = m.triangle(f).cross();
-                for i in m.indices[f] {
-                    normals[i as usize] += cross;
+            if m.normals.is_empty() || m.normals.contains(&Vec3::ZERO) {
+                for f in 0..m.len() {
+                    let cross = m.triangle(f).cross();
+                    for i in m.indices[f] {
+                        normals[i as usize] += cross;
+                    }
+                }
+            }
+            for (n, &given) in normals.iter_mut().zip(&m.normals) {
+                if given != Vec3::ZERO {
+                    *n = given;
                 }
             }
             ShadedMesh {

@@ -193,7 +193,7 @@ impl Pipeline {
             shading: &self.shading,
             eye: view.eye,
         };
-        let mut render = self.draw(&view, &batches, &shader, scene.background());
+        let mut render = self.draw(&view, &batches, &shader, background(scene));
         // Baked colours bring their own light.
         if !matches!(self.shading, Shading::Baked(_)) {
             render.stats.unlit = scene.unlit(LightUse::All);
@@ -207,7 +207,7 @@ impl Pipeline {
     pub fn render_with(&self, scene: &Scene, shader: &dyn Shader) -> Render {
         let batches = traverse(scene, self.sphere_rings);
         let view = View::for_bounds(scene.camera(), scene.bounds());
-        self.draw(&view, &batches, shader, scene.background())
+        self.draw(&view, &batches, shader, background(scene))
     }
 
     /// The stages after traversal on given `batches`: the front end, then the back end over
@@ -261,3 +261,11 @@ fn check_baked(
 #[cfg(test)]
 #[path = "pipeline_tests.rs"]
 mod tests;
+
+/// The colour of pixels no triangle covers: the background, or an environment's mean radiance
+/// (the rasterizer draws no environment image).
+fn background(scene: &Scene) -> Vec3 {
+    scene
+        .environment()
+        .map_or(scene.background(), |e| e.mean_radiance())
+}

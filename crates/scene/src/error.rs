@@ -36,6 +36,16 @@ pub enum SceneError {
         /// The missing material's name.
         material: String,
     },
+    /// A material refers to a texture the scene does not have.
+    #[error("material `{material}` uses texture {index}, but the scene has {textures}")]
+    UnknownTexture {
+        /// The material.
+        material: String,
+        /// The texture index.
+        index: u32,
+        /// The number of textures.
+        textures: usize,
+    },
     /// Two materials or two objects share a name.
     #[error("two {kind}s are named `{name}`")]
     DuplicateName {
@@ -53,6 +63,19 @@ pub enum SceneError {
         face: usize,
         /// The vertex index.
         index: u32,
+        /// The number of vertices.
+        vertices: usize,
+    },
+    /// A mesh's vertex attribute (normals, texture coordinates, colours) has neither none nor
+    /// one value per vertex.
+    #[error("object `{object}`: {count} {attribute} for {vertices} vertices")]
+    AttributeCount {
+        /// The object.
+        object: String,
+        /// "normals", "texture coordinates" or "colours".
+        attribute: &'static str,
+        /// How many values it has.
+        count: usize,
         /// The number of vertices.
         vertices: usize,
     },

@@ -9,6 +9,20 @@
 //!   refraction η; `gloss` = 0 is ideal, `gloss` = n > 0 spreads reflected and refracted rays
 //!   over a cosⁿ lobe around the ideal direction;
 //! - emitted radiance `L_e` of a Lambertian emitter (its radiosity is `π L_e`).
+//!
+//! **Textures** ([`Maps`]): where a material takes a colour it may also take a texture
+//! ([`crate::Texture`]), which multiplies the coefficient per channel at each surface point,
+//! and a mesh's vertex colours multiply ρ (glTF's `baseColorFactor × baseColorTexture ×
+//! COLOR_0`). At a point with texture coordinates `uv`:
+//!
+//! ```text
+//! ρ(uv) = min(ρ ⊙ T_d(uv) ⊙ c, 0.999),   kₛ(uv) = min(kₛ ⊙ T_s(uv), 1),   L_e(uv) = L_e ⊙ T_e(uv)
+//! ```
+//!
+//! with `c` the interpolated vertex colour (1 without). The clamp keeps a bright texture
+//! (linear values above 1, e.g. from an HDR image) from making the surface reflect more than it
+//! receives. A textured material on a surface without texture coordinates takes each texture's
+//! mean ([`crate::Texture::average`]). [`crate::Scene::material_at`] evaluates all this.
 
 use std::f32::consts::PI;
 
@@ -47,6 +61,42 @@ pub struct Material {
     pub gloss: f32,
     /// Emitted radiance L_e ≥ 0 (a Lambertian emitter on the side the normal faces).
     pub emission: Vec3,
+    /// Textures that multiply `diffuse`, `specular` and `emission` (see the [module
+    /// docs](self)).
+    pub maps: Maps,
+}
+
+/// A texture of a scene: an index into [`crate::Scene::textures`], as returned by
+/// [`crate::SceneBuilder::add_texture`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub struct TextureId(pub u32);
+
+/// The textures of a [`Material`], each multiplying a coefficient (see the [module
+/// docs](self)); `None` leaves the coefficient constant.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub struct Maps {
+    /// Multiplies the diffuse reflectance ρ (glTF `baseColorTexture`, MTL `map_Kd`).
+    pub diffuse: Option<TextureId>,
+    /// Multiplies the Phong coefficient kₛ (MTL `map_Ks`; glTF's metallic-roughness mapping).
+    pub specular: Option<TextureId>,
+    /// Multiplies the emitted radiance L_e (glTF `emissiveTexture`, MTL `map_Ke`).
+    pub emission: Option<TextureId>,
+}
+
+impl Maps {
+    /// Whether no texture is set.
+    #[inline]
+    #[must_use]
+    pub fn is_empty(&self) -> bool {
+        *self == Self::default()
+    }
+
+    /// The textures that are set.
+    pub fn iter(&self) -> impl Iterator<Item = TextureId> {
+        [self.diffuse, self.specular, self.emission]
+            .into_iter()
+            .flatten()
+    }
 }
 
 impl Default for Material {
@@ -61,6 +111,7 @@ impl Default for Material {
             ior: 1.0,
             gloss: 0.0,
             emission: Vec3::ZERO,
+            maps: Maps::default(),
         }
     }
 }
@@ -122,7 +173,29 @@ impl Material {
         Self { emission, ..self }
     }
 
+    /// The same material with its diffuse reflectance ρ multiplied by `texture`.
+    #[must_use]
+    pub fn with_diffuse_map(mut self, texture: TextureId) -> Self {
+        self.maps.diffuse = Some(texture);
+        self
+    }
+
+    /// The same material with its Phong coefficient kₛ multiplied by `texture`.
+    #[must_use]
+    pub fn with_specular_map(mut self, texture: TextureId) -> Self {
+        self.maps.specular = Some(texture);
+        self
+    }
+
+    /// The same material with its emitted radiance multiplied by `texture`.
+    #[must_use]
+    pub fn with_emission_map(mut self, texture: TextureId) -> Self {
+        self.maps.emission = Some(texture);
+        self
+    }
+
     /// Whether it emits light (an area light when on a surface).
+    #[inline]
     #[must_use]
     pub fn is_emissive(&self) -> bool {
         self.emission.max_element() > 0.0
@@ -141,6 +214,7 @@ impl Material {
     }
 
     /// The diffuse BRDF ρ/π.
+    #[inline]
     #[must_use]
     pub fn diffuse_brdf(&self) -> Vec3 {
         self.diffuse / PI
@@ -148,6 +222,7 @@ impl Material {
 
     /// The normalised Phong specular BRDF `kₛ (n + 2)/(2π) cosⁿ α` for `cos α` between the
     /// mirror direction of the incident light and the outgoing direction (0 for cos α ≤ 0).
+    #[inline]
     #[must_use]
     pub fn phong_brdf(&self, cos_alpha: f32) -> Vec3 {
         if cos_alpha <= 0.0 || self.specular == Vec3::ZERO {

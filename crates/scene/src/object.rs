@@ -1,93 +1,10 @@
 //! Objects: triangle meshes and analytic spheres, placed by an affine transform, moving
 //! linearly over the shutter interval.
 
-use glam::{Affine3A, Vec3};
-use strahl_geometry::{Sphere, Triangle};
+use glam::{Affine3A, Vec2, Vec3, Vec4};
+use strahl_geometry::Sphere;
 
-/// An indexed triangle mesh in the object's own coordinates.
-///
-/// ```
-/// use strahl_scene::Mesh;
-/// use glam::Vec3;
-///
-/// let quad = Mesh::new(vec![Vec3::ZERO, Vec3::X, Vec3::ONE, Vec3::Y], vec![[0, 1, 2], [0, 2, 3]]);
-/// assert_eq!(quad.triangle(1).v2, Vec3::Y);
-/// ```
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Mesh {
-    /// Vertex positions.
-    pub positions: Vec<Vec3>,
-    /// Faces: three indices into `positions`, counter-clockwise seen from the side the surface
-    /// faces (its geometric normal).
-    pub indices: Vec<[u32; 3]>,
-}
-
-impl Mesh {
-    /// The mesh of `positions` and `indices`.
-    #[must_use]
-    pub fn new(positions: Vec<Vec3>, indices: Vec<[u32; 3]>) -> Self {
-        Self { positions, indices }
-    }
-
-    /// A mesh of separate triangles (three vertices each, no sharing).
-    #[must_use]
-    pub fn from_triangles(triangles: &[Triangle]) -> Self {
-        let positions = triangles.iter().flat_map(|t| [t.v0, t.v1, t.v2]).collect();
-        let indices = (0..triangles.len() as u32)
-            .map(|i| [3 * i, 3 * i + 1, 3 * i + 2])
-            .collect();
-        Self { positions, indices }
-    }
-
-    /// Face `face` as a triangle.
-    ///
-    /// # Panics
-    /// If `face` or one of its indices is out of range.
-    #[must_use]
-    pub fn triangle(&self, face: usize) -> Triangle {
-        let [a, b, c] = self.indices[face];
-        let p = |i: u32| self.positions[i as usize];
-        Triangle::new(p(a), p(b), p(c))
-    }
-
-    /// The number of faces.
-    #[must_use]
-    pub fn len(&self) -> usize {
-        self.indices.len()
-    }
-
-    /// Whether the mesh has no faces.
-    #[must_use]
-    pub fn is_empty(&self) -> bool {
-        self.indices.is_empty()
-    }
-
-    /// The total area of the faces.
-    #[must_use]
-    pub fn area(&self) -> f32 {
-        (0..self.len())
-            .map(|f| f64::from(self.triangle(f).area()))
-            .sum::<f64>() as f32
-    }
-
-    /// The mesh with `transform` applied to every vertex.
-    #[must_use]
-    pub fn transformed(&self, transform: &Affine3A) -> Self {
-        let positions = self
-            .positions
-            .iter()
-            .map(|&p| transform.transform_point3(p))
-            .collect();
-        // A mirroring transform reverses the winding; keep the faces facing their side.
-        let flip = transform.matrix3.determinant() < 0.0;
-        let indices = self
-            .indices
-            .iter()
-            .map(|&[a, b, c]| if flip { [a, c, b] } else { [a, b, c] })
-            .collect();
-        Self { positions, indices }
-    }
-}
+use crate::Mesh;
 
 /// The geometry of an object.
 #[derive(Clone, Debug, PartialEq)]
@@ -121,6 +38,34 @@ impl Object {
         }
     }
 
+    /// The shading attributes at a hit of the object's primitive `face` (0 for a sphere) with
+    /// the hit's surface parameters `uv` ([`strahl_geometry::Hit::uv`]).
+    ///
+    /// A mesh interpolates its vertex attributes with the barycentrics (see [`Mesh`]); a sphere
+    /// has no shading normal (its geometric normal is exact) and its texture coordinates are
+    /// the hit's `(φ/2π, θ/π)`.
+    ///
+    /// # Panics
+    /// If `face` is out of range.
+    #[must_use]
+    pub fn attributes(&self, face: usize, uv: Vec2) -> Attributes {
+        match &self.shape {
+            Shape::Mesh(m) => {
+                let b = Vec3::new(1.0 - uv.x - uv.y, uv.x, uv.y);
+                Attributes {
+                    normal: m.shading_normal(face, b),
+                    uv: m.uv(face, b),
+                    color: m.color(face, b),
+                }
+            }
+            Shape::Sphere(_) => Attributes {
+                normal: None,
+                uv: Some(uv),
+                color: None,
+            },
+        }
+    }
+
     /// The number of primitives the object contributes (faces, or 1 for a sphere).
     #[must_use]
     pub fn primitive_count(&self) -> usize {
@@ -131,12 +76,24 @@ impl Object {
     }
 }
 
+/// What a surface point carries beyond its geometry ([`Object::attributes`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Attributes {
+    /// The interpolated unit shading normal, on the geometric normal's side; `None` where the
+    /// geometric normal shades.
+    pub normal: Option<Vec3>,
+    /// Texture coordinates (u right, v down).
+    pub uv: Option<Vec2>,
+    /// The interpolated linear RGBA vertex colour.
+    pub color: Option<Vec4>,
+}
+
 /// An object as given to [`crate::SceneBuilder::object`]: geometry in its own coordinates, a
 /// material by name, a transform and a motion.
 ///
 /// ```
 /// use strahl_scene::ObjectDesc;
-/// use glam::{Affine3A, Vec3};
+/// use glam::{Affine3A, Vec2, Vec3, Vec4};
 ///
 /// let ball = ObjectDesc::sphere("ball", Vec3::ZERO, 1.0, "glass")
 ///     .transformed(Affine3A::from_translation(Vec3::new(0.0, 1.0, 0.0)))

@@ -1,14 +1,12 @@
 //! The scene: camera, materials, objects and lights, built and validated in one place.
 
-use std::collections::{HashMap, HashSet};
+use glam::{Affine3A, Vec3, Vec4};
+use strahl_geometry::{Primitive, SurfacePoint};
 
-use glam::{Affine3A, Vec3};
-use strahl_geometry::{Primitive, Sphere, SurfacePoint};
-
-use crate::error::finite3;
+use crate::builder::MAX_DIFFUSE;
 use crate::{
-    Camera, Light, LightUse, Material, Mesh, Object, ObjectDesc, PointSource, SceneError, Shape,
-    Unlit,
+    Attributes, Camera, Environment, Light, LightUse, Maps, Material, Mesh, Object, ObjectDesc,
+    PointSource, SceneBuilder, SceneError, Shape, Texture, TextureId, Unlit,
 };
 
 /// The largest number of primitives a scene may hold (2²⁸).
@@ -30,6 +28,11 @@ pub struct Features {
     /// Some object or the camera moves (rays sample the shutter when it is open over an
     /// interval).
     pub motion: bool,
+    /// Some material has a texture, or some mesh vertex colours: materials vary over surfaces
+    /// ([`Scene::material_at`]).
+    pub textures: bool,
+    /// Some mesh has shading normals.
+    pub shading_normals: bool,
 }
 
 /// A validated scene. Build one with [`Scene::builder`], load one with `strahl-io`, or take
@@ -56,13 +59,18 @@ pub struct Features {
 /// ```
 #[derive(Clone, Debug, PartialEq)]
 pub struct Scene {
-    camera: Camera,
-    materials: Vec<(String, Material)>,
-    objects: Vec<Object>,
-    lights: Vec<Light>,
-    background: Vec3,
-    ambient: Vec3,
-    dropped_triangles: usize,
+    pub(crate) camera: Camera,
+    pub(crate) materials: Vec<(String, Material)>,
+    pub(crate) textures: Vec<(String, Texture)>,
+    pub(crate) objects: Vec<Object>,
+    pub(crate) lights: Vec<Light>,
+    pub(crate) background: Vec3,
+    pub(crate) environment: Option<Environment>,
+    pub(crate) ambient: Vec3,
+    pub(crate) dropped_triangles: usize,
+    /// [`Scene::is_textured`], found once.
+    pub(crate) textured: bool,
+    pub(crate) repaired_normals: usize,
 }
 
 impl Scene {
@@ -104,14 +112,17 @@ impl Scene {
         SceneBuilder {
             camera: Some(self.camera),
             materials: self.materials.clone(),
+            textures: self.textures.clone(),
             objects,
             lights: self.lights.clone(),
             background: self.background,
+            environment: self.environment.clone(),
             ambient: self.ambient,
         }
     }
 
     /// The camera.
+    #[inline]
     #[must_use]
     pub fn camera(&self) -> &Camera {
         &self.camera
@@ -144,21 +155,76 @@ impl Scene {
     }
 
     /// The named materials, in definition order; objects refer to them by index.
+    #[inline]
     #[must_use]
     pub fn materials(&self) -> &[(String, Material)] {
         &self.materials
+    }
+
+    /// The named textures, in the order they were added; [`TextureId`] `k` is the `k`-th.
+    #[inline]
+    #[must_use]
+    pub fn textures(&self) -> &[(String, Texture)] {
+        &self.textures
+    }
+
+    /// The texture `id`.
+    ///
+    /// # Panics
+    /// If `id` is not a texture of this scene.
+    #[inline]
+    #[must_use]
+    pub fn texture(&self, id: TextureId) -> &Texture {
+        &self.textures[id.0 as usize].1
+    }
+
+    /// The material `index` where a surface has the attributes `at` ([`Object::attributes`]):
+    /// its textures looked up at the texture coordinates (with the filter width `footprint` in
+    /// texture units where one is known, for mip-mapping) and ρ multiplied by the vertex
+    /// colour, by the formulas of the [material docs](crate::material). The result has no
+    /// textures. A material without textures on a surface without colours is returned as it
+    /// is.
+    ///
+    /// # Panics
+    /// If `index` is not a material of this scene.
+    #[must_use]
+    pub fn material_at(&self, index: usize, at: &Attributes, footprint: Option<f32>) -> Material {
+        let m = self.materials[index].1;
+        if m.maps.is_empty() && at.color.is_none() {
+            return m;
+        }
+        let look = |id: Option<TextureId>| -> Vec3 {
+            let Some(id) = id else { return Vec3::ONE };
+            let t = self.texture(id);
+            match (at.uv, footprint) {
+                (Some(uv), Some(w)) => t.lookup_footprint(uv, w),
+                (Some(uv), None) => t.lookup(uv),
+                (None, _) => t.average(),
+            }
+            .truncate()
+        };
+        let color = at.color.map_or(Vec3::ONE, Vec4::truncate);
+        Material {
+            diffuse: (m.diffuse * look(m.maps.diffuse) * color).min(Vec3::splat(MAX_DIFFUSE)),
+            specular: (m.specular * look(m.maps.specular)).min(Vec3::ONE),
+            emission: m.emission * look(m.maps.emission),
+            maps: Maps::default(),
+            ..m
+        }
     }
 
     /// The material of index `index`.
     ///
     /// # Panics
     /// If `index` is out of range.
+    #[inline]
     #[must_use]
     pub fn material(&self, index: usize) -> &Material {
         &self.materials[index].1
     }
 
     /// The objects, in definition order.
+    #[inline]
     #[must_use]
     pub fn objects(&self) -> &[Object] {
         &self.objects
@@ -282,7 +348,16 @@ impl Scene {
             return None;
         }
         match uses {
-            LightUse::All if !self.lights.is_empty() || self.ambient.max_element() > 0.0 => None,
+            LightUse::All
+                if !self.lights.is_empty()
+                    || self.ambient.max_element() > 0.0
+                    || self
+                        .environment
+                        .as_ref()
+                        .is_some_and(|e| e.max_radiance() > 0.0) =>
+            {
+                None
+            }
             LightUse::Emitters if !self.lights.is_empty() => Some(Unlit::PointLightsOnly {
                 count: self.lights.len(),
             }),
@@ -291,12 +366,32 @@ impl Scene {
     }
 
     /// Radiance of rays that hit nothing.
+    #[inline]
     #[must_use]
     pub fn background(&self) -> Vec3 {
         self.background
     }
 
+    /// The environment, if any: what escaping rays see in place of [`Scene::background`], and
+    /// a light.
+    #[inline]
+    #[must_use]
+    pub fn environment(&self) -> Option<&Environment> {
+        self.environment.as_ref()
+    }
+
+    /// The radiance a ray escaping in direction `d` sees: the environment's, or the background.
+    #[inline]
+    #[must_use]
+    pub fn escaped(&self, d: Vec3) -> Vec3 {
+        match &self.environment {
+            Some(e) => e.radiance(d),
+            None => self.background,
+        }
+    }
+
     /// The classic ambient term, added as `ambient · diffuse` at every hit.
+    #[inline]
     #[must_use]
     pub fn ambient(&self) -> Vec3 {
         self.ambient
@@ -307,6 +402,14 @@ impl Scene {
     #[must_use]
     pub fn dropped_triangles(&self) -> usize {
         self.dropped_triangles
+    }
+
+    /// How many shading normals were not finite or of zero length, and were set to zero while
+    /// building (the face's geometric normal is used there, see [`crate::Mesh`]). A repair is a
+    /// warning, not an error; loaders report the count.
+    #[must_use]
+    pub fn repaired_normals(&self) -> usize {
+        self.repaired_normals
     }
 
     /// The bounding box of all objects (at shutter open and close).
@@ -330,6 +433,7 @@ impl Scene {
     }
 
     /// What the scene needs from a renderer.
+    #[inline]
     #[must_use]
     pub fn features(&self) -> Features {
         let used =
@@ -342,7 +446,34 @@ impl Scene {
             area_lights: used(Material::is_emissive),
             aperture: self.camera.is_thin_lens(),
             motion: moving,
+            textures: self.textured,
+            shading_normals: self.meshes().any(Mesh::has_normals),
         }
+    }
+
+    /// Whether materials vary over surfaces: some material has a texture or some mesh vertex
+    /// colours ([`Features::textures`]; O(1), for per-pixel checks).
+    #[inline]
+    #[must_use]
+    pub fn is_textured(&self) -> bool {
+        self.textured
+    }
+
+    /// Whether some material has a texture or some mesh vertex colours, from scratch.
+    pub(crate) fn find_textured(&self) -> bool {
+        let maps = self
+            .objects
+            .iter()
+            .any(|o| !self.materials[o.material].1.maps.is_empty());
+        maps || self.meshes().any(Mesh::has_colors)
+    }
+
+    /// The meshes of the objects.
+    fn meshes(&self) -> impl Iterator<Item = &Mesh> {
+        self.objects.iter().filter_map(|o| match &o.shape {
+            Shape::Mesh(m) => Some(m),
+            Shape::Sphere(_) => None,
+        })
     }
 
     /// The scene's primitives for an accelerator, with the object each came from and its
@@ -366,211 +497,5 @@ impl Scene {
             motion.resize(prims.len(), o.motion);
         }
         (prims, owner, motion)
-    }
-}
-
-/// Collects a scene's parts; [`SceneBuilder::build`] validates them all.
-#[derive(Clone, Debug, Default)]
-pub struct SceneBuilder {
-    camera: Option<Camera>,
-    materials: Vec<(String, Material)>,
-    objects: Vec<ObjectDesc>,
-    lights: Vec<Light>,
-    background: Vec3,
-    ambient: Vec3,
-}
-
-impl SceneBuilder {
-    /// Sets the camera (required).
-    #[must_use]
-    pub fn camera(mut self, camera: Camera) -> Self {
-        self.camera = Some(camera);
-        self
-    }
-
-    /// Defines a material under `name`.
-    #[must_use]
-    pub fn material(mut self, name: impl Into<String>, material: Material) -> Self {
-        self.materials.push((name.into(), material));
-        self
-    }
-
-    /// Adds an object.
-    #[must_use]
-    pub fn object(mut self, object: ObjectDesc) -> Self {
-        self.objects.push(object);
-        self
-    }
-
-    /// Keeps only the objects for which `keep` is true.
-    #[must_use]
-    pub fn retain_objects(mut self, keep: impl FnMut(&ObjectDesc) -> bool) -> Self {
-        self.objects.retain(keep);
-        self
-    }
-
-    /// Adds a point light.
-    #[must_use]
-    pub fn light(mut self, light: Light) -> Self {
-        self.lights.push(light);
-        self
-    }
-
-    /// Sets the background radiance (default black).
-    #[must_use]
-    pub fn background(mut self, radiance: Vec3) -> Self {
-        self.background = radiance;
-        self
-    }
-
-    /// Sets the ambient term (default zero).
-    #[must_use]
-    pub fn ambient(mut self, ambient: Vec3) -> Self {
-        self.ambient = ambient;
-        self
-    }
-
-    /// Validates everything and applies the objects' transforms. Zero-area triangles are
-    /// dropped and counted ([`Scene::dropped_triangles`]).
-    ///
-    /// # Errors
-    /// The first problem found: a missing or invalid camera, an invalid material or light, an
-    /// object with an undefined material, a duplicate name, a face index out of range, a
-    /// non-finite vertex, a sphere under a non-uniform scale, too many primitives, or no
-    /// surface at all ([`SceneError::Empty`]).
-    pub fn build(self) -> Result<Scene, SceneError> {
-        let camera = self
-            .camera
-            .ok_or_else(|| SceneError::Camera("no camera".into()))?;
-        camera.validate()?;
-        let mut material_index = HashMap::with_capacity(self.materials.len());
-        for (i, (name, m)) in self.materials.iter().enumerate() {
-            m.validate(name)?;
-            if material_index.insert(name.as_str(), i).is_some() {
-                return Err(SceneError::DuplicateName {
-                    kind: "material",
-                    name: name.clone(),
-                });
-            }
-        }
-        for (i, l) in self.lights.iter().enumerate() {
-            l.validate(i)?;
-        }
-        finite3(|| "background".into(), self.background)?;
-        finite3(|| "ambient".into(), self.ambient)?;
-        let mut objects = Vec::with_capacity(self.objects.len());
-        let mut dropped = 0;
-        let mut total = 0usize;
-        let mut names = HashSet::with_capacity(self.objects.len());
-        for d in &self.objects {
-            if !names.insert(d.name.as_str()) {
-                return Err(SceneError::DuplicateName {
-                    kind: "object",
-                    name: d.name.clone(),
-                });
-            }
-            let material = *material_index.get(d.material.as_str()).ok_or_else(|| {
-                SceneError::UnknownMaterial {
-                    object: d.name.clone(),
-                    material: d.material.clone(),
-                }
-            })?;
-            let (shape, removed) = place(d)?;
-            dropped += removed;
-            finite3(|| format!("object `{}`: motion", d.name), d.motion)?;
-            let object = Object {
-                name: d.name.clone(),
-                shape,
-                material,
-                motion: d.motion,
-            };
-            total += object.primitive_count();
-            if total > MAX_PRIMITIVES {
-                return Err(SceneError::TooLarge {
-                    what: "primitives".into(),
-                    value: total as u64,
-                    limit: MAX_PRIMITIVES as u64,
-                });
-            }
-            objects.push(object);
-        }
-        if total == 0 {
-            return Err(SceneError::Empty);
-        }
-        Ok(Scene {
-            camera,
-            materials: self.materials,
-            objects,
-            lights: self.lights,
-            background: self.background,
-            ambient: self.ambient,
-            dropped_triangles: dropped,
-        })
-    }
-}
-
-/// The shape in world coordinates, and how many degenerate faces were dropped.
-fn place(d: &ObjectDesc) -> Result<(Shape, usize), SceneError> {
-    let t: &Affine3A = &d.transform;
-    if !t.is_finite() || t.matrix3.determinant() == 0.0 {
-        return Err(SceneError::BadTransform {
-            object: d.name.clone(),
-            reason: "the transform is singular or not finite",
-        });
-    }
-    match &d.shape {
-        Shape::Sphere(s) => {
-            finite3(|| format!("object `{}`: sphere center", d.name), s.center)?;
-            if !(s.radius > 0.0 && s.radius.is_finite()) {
-                return Err(SceneError::OutOfRange {
-                    what: format!("object `{}`: sphere radius", d.name),
-                    value: s.radius,
-                    range: "(0, ∞)",
-                });
-            }
-            let m = t.matrix3;
-            let (a, b, c) = (m.x_axis.length(), m.y_axis.length(), m.z_axis.length());
-            let ortho = m.x_axis.dot(m.y_axis).abs()
-                + m.y_axis.dot(m.z_axis).abs()
-                + m.z_axis.dot(m.x_axis).abs();
-            if (a - b).abs() > 1e-5 * a || (a - c).abs() > 1e-5 * a || ortho > 1e-5 * a * a {
-                return Err(SceneError::BadTransform {
-                    object: d.name.clone(),
-                    reason: "an analytic sphere takes only uniform scales, rotations and translations",
-                });
-            }
-            Ok((
-                Shape::Sphere(Sphere::new(t.transform_point3(s.center), s.radius * a)),
-                0,
-            ))
-        }
-        Shape::Mesh(mesh) => {
-            for (f, face) in mesh.indices.iter().enumerate() {
-                if let Some(&index) = face.iter().find(|&&i| i as usize >= mesh.positions.len()) {
-                    return Err(SceneError::BadIndex {
-                        object: d.name.clone(),
-                        face: f,
-                        index,
-                        vertices: mesh.positions.len(),
-                    });
-                }
-            }
-            for (k, &p) in mesh.positions.iter().enumerate() {
-                finite3(|| format!("object `{}`: vertex {k}", d.name), p)?;
-            }
-            let world = mesh.transformed(t);
-            let keep: Vec<[u32; 3]> = (0..world.len())
-                .filter(|&f| !world.triangle(f).is_degenerate())
-                .map(|f| world.indices[f])
-                .collect();
-            let dropped = world.len() - keep.len();
-            Ok((
-                Shape::Mesh(Mesh {
-                    positions: world.positions,
-                    indices: keep,
-                }),
-                dropped,
-            ))
-        }
     }
 }

@@ -2,7 +2,7 @@
 //! by [`Whitted`] (whose docs give the formula) and, for the distributed tracer, a sampler.
 
 use glam::Vec3;
-use strahl_geometry::{Frame, Ray};
+use strahl_geometry::{Frame, Ray, SurfacePoint};
 use strahl_sampling::warp::square_to_phong_lobe;
 use strahl_scene::PointSource;
 
@@ -60,25 +60,55 @@ impl Whitted {
         });
         let Some(hit) = view.geometry.intersect(ray) else {
             cx.stats.stops.no_hit += 1;
-            let background = view.scene.background();
+            let background = view.scene.escaped(ray.direction);
             self.finish(cx, node, None, None, background, weight, Stop::NoHit);
             return background;
         };
         let prim = &view.primitives[hit.primitive as usize];
-        let material = *view.material(hit.primitive);
         // A moving primitive is where it is at the ray's time.
-        let at = match view.motion.get(hit.primitive as usize) {
-            Some(&m) if m != Vec3::ZERO => prim.translated(ray.time * m).surface(ray, &hit),
-            _ => prim.surface(ray, &hit),
+        let shift = match view.motion.get(hit.primitive as usize) {
+            Some(&m) if m != Vec3::ZERO => ray.time * m,
+            _ => Vec3::ZERO,
+        };
+        let at = if shift == Vec3::ZERO {
+            prim.surface(ray, &hit)
+        } else {
+            prim.translated(shift).surface(ray, &hit)
         };
         let d = ray.direction.normalize();
+        let (material, shading, lit) = view.surface(&hit, &at, shift, ray, depth);
         let front = at.normal.dot(d) < 0.0;
-        let n = if front { at.normal } else { -at.normal };
+        // `g` decides sides (the geometric normal, toward the viewer), `n` shades: the shading
+        // normal turned the same way, unless it faces away from the viewer.
+        let g = if front { at.normal } else { -at.normal };
+        let n = match shading {
+            Some(s) => {
+                let s = if front { s } else { -s };
+                if s.dot(d) < 0.0 { s } else { g }
+            }
+            None => g,
+        };
+        // Shadow rays start on the curved surface of the vertex normals (the terminator),
+        // seen from the front; otherwise at the hit.
+        let smooth = shading.is_some();
+        let lit = if smooth && front && lit != at.point {
+            SurfacePoint { point: lit, ..at }
+        } else {
+            at
+        };
         let mut radiance = if front { material.emission } else { Vec3::ZERO };
         let ambient = match view.ambient {
             Some(a) if material.diffuse != Vec3::ZERO => a.ambient(at.point, n, hit.primitive),
             Some(_) => Vec3::ZERO,
             None => view.scene.ambient(),
+        };
+        // Whitted's approximation of the environment: its unoccluded irradiance E(n)/π as an
+        // ambient term (the distributed tracer samples it instead).
+        let ambient = match view.environment {
+            Some(e) if cx.dist.is_none() && material.diffuse != Vec3::ZERO => {
+                ambient + e.irradiance(n) / std::f32::consts::PI
+            }
+            _ => ambient,
         };
         radiance += ambient * material.diffuse;
 
@@ -91,16 +121,18 @@ impl Whitted {
                 if sampled && matches!(light, PointSource::Emitter { .. }) {
                     continue;
                 }
-                let to = light.position() - at.point;
+                let to = light.position() - lit.point;
                 let r2 = to.length_squared();
                 let l = to / r2.sqrt();
                 let cos = n.dot(l);
-                if cos.is_nan() || cos <= 0.0 {
+                // Lit by the shading normal's cosine, but only from the geometric surface's
+                // own side: no light leaks through.
+                if cos.is_nan() || cos <= 0.0 || (smooth && g.dot(l) <= 0.0) {
                     continue;
                 }
                 let shadow = match light {
-                    PointSource::Emitter { at: lat, .. } => at.spawn_between(lat),
-                    PointSource::Point { position, .. } => at.spawn_to(*position),
+                    PointSource::Emitter { at: lat, .. } => lit.spawn_between(lat),
+                    PointSource::Point { position, .. } => lit.spawn_to(*position),
                 }
                 .with_time(ray.time);
                 cx.stats.rays.shadow += 1;
@@ -133,10 +165,24 @@ impl Whitted {
                 }
             }
             if let (Some(dist), Some(settings)) = (cx.dist.as_deref_mut(), view.dist.as_ref()) {
+                if let Some(env) = &view.env {
+                    let shading = Shading {
+                        at: &lit,
+                        normal: n,
+                        geometric: g,
+                        eye: d,
+                        material: &material,
+                        primitive: hit.primitive,
+                        time: ray.time,
+                        depth,
+                    };
+                    radiance += env.direct(view.geometry, &shading, dist, cx.stats);
+                }
                 if !view.area.is_empty() {
                     let shading = Shading {
-                        at: &at,
+                        at: &lit,
                         normal: n,
+                        geometric: g,
                         eye: d,
                         material: &material,
                         primitive: hit.primitive,
@@ -165,7 +211,14 @@ impl Whitted {
             } else {
                 (material.ior, 1.0)
             };
-            match refract(d, n, eta_i / eta_t) {
+            // About the shading normal, unless that sends the ray back to the viewer's side
+            // of the geometric surface: then about the geometric normal.
+            let eta = eta_i / eta_t;
+            let (n, bent) = match refract(d, n, eta) {
+                Some(t) if smooth && t.dot(g) >= 0.0 => (g, refract(d, g, eta)),
+                t => (n, t),
+            };
+            match bent {
                 None => {
                     kr += kt;
                     kt = Vec3::ZERO;
@@ -180,8 +233,14 @@ impl Whitted {
                 }
             }
         }
+        // The mirror direction about the shading normal, unless it goes below the geometric
+        // surface: then about the geometric normal.
+        let mirror = match reflect(d, n) {
+            r if smooth && r.dot(g) <= 0.0 => reflect(d, g),
+            r => r,
+        };
         for (k, dir, kind) in [
-            (kr, Some(reflect(d, n)), RayKind::Reflection),
+            (kr, Some(mirror), RayKind::Reflection),
             (kt, refracted, RayKind::Refraction),
         ] {
             let Some(dir) = dir else { continue };
@@ -190,13 +249,13 @@ impl Whitted {
             }
             let dir = match cx.dist.as_deref_mut() {
                 Some(dist) if material.gloss > 0.0 => {
-                    let g = glossy(dist, dir, material.gloss, cx.stats);
+                    let lobe = glossy(dist, dir, material.gloss, cx.stats);
                     // Reflection leaves on the normal's side, refraction on the other.
-                    let outside = g.dot(n) > 0.0;
+                    let outside = lobe.dot(g) > 0.0;
                     if outside != (kind == RayKind::Reflection) {
                         continue;
                     }
-                    g
+                    lobe
                 }
                 _ => dir,
             };

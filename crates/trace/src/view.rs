@@ -2,10 +2,10 @@
 //! materials, and the lights as points.
 
 use glam::Vec3;
-use strahl_geometry::{Intersect, Primitive};
-use strahl_scene::{CameraRays, Material, PointSource, Scene};
+use strahl_geometry::{Hit, Intersect, Primitive, Ray, SurfacePoint};
+use strahl_scene::{CameraRays, Environment, Filter, Material, PointSource, Scene, Shape};
 
-use crate::light::{DirectLight, Lights};
+use crate::light::{DirectLight, EnvLight, Lights};
 
 /// What the distributed tracer adds to a render.
 #[derive(Clone, Copy, Debug)]
@@ -27,10 +27,25 @@ pub(crate) struct View<'a> {
     pub(crate) camera: CameraRays,
     pub(crate) primitives: Vec<Primitive>,
     pub(crate) owner: Vec<u32>,
+    /// Each object's first primitive.
+    first: Vec<u32>,
+    /// Whether materials vary over surfaces (textures, vertex colours).
+    textured: bool,
+    /// Whether some mesh has shading normals.
+    smooth: bool,
+    /// The scene's environment.
+    pub(crate) environment: Option<&'a Environment>,
+    /// Per material, whether a texture of it is mip-mapped (needs a footprint).
+    mip: Vec<bool>,
+    /// The angle a pixel subtends at the centre of the image, divided by √spp (the ray cone's
+    /// spread of one camera sample).
+    pub(crate) spread: f32,
     /// Every light as a point (Whitted's; the distributed tracer samples the emitters instead).
     pub(crate) lights: Vec<PointSource>,
     /// The area lights as the distributed tracer samples them (empty for Whitted).
     pub(crate) area: Lights,
+    /// The environment as the distributed tracer samples it.
+    pub(crate) env: Option<EnvLight>,
     /// Each primitive's displacement over the shutter interval; empty if nothing moves.
     pub(crate) motion: Vec<Vec3>,
     /// The distributed tracer's settings; `None` for Whitted.
@@ -57,19 +72,48 @@ impl<'a> View<'a> {
         };
         let lights = scene.point_sources();
         let shutter = scene.camera().shutter;
-        let blur = scene.features().motion && shutter[0] < shutter[1];
+        let features = scene.features();
+        let blur = features.motion && shutter[0] < shutter[1];
+        let mut first = Vec::with_capacity(scene.objects().len());
+        let mut n = 0;
+        for o in scene.objects() {
+            first.push(n);
+            n += o.primitive_count() as u32;
+        }
+        let camera = scene.camera();
+        let tan = (camera.vertical_fov_degrees.to_radians() * 0.5).tan();
+        let spp = dist.map_or(1, |d| d.spp.max(1));
+        let spread = 2.0 * tan / camera.height() as f32 / (spp as f32).sqrt();
         Self {
             scene,
             geometry,
             camera: scene.camera().rays(),
             primitives,
             owner,
+            first,
+            textured: features.textures,
+            smooth: features.shading_normals,
+            environment: scene.environment(),
+            mip: scene
+                .materials()
+                .iter()
+                .map(|(_, m)| {
+                    m.maps
+                        .iter()
+                        .any(|id| scene.texture(id).filter() == Filter::Trilinear)
+                })
+                .collect(),
+            spread,
             lights,
             area: if dist.is_some() {
                 Lights::new(scene)
             } else {
                 Lights::default()
             },
+            env: scene
+                .environment()
+                .filter(|_| dist.is_some())
+                .map(EnvLight::new),
             motion,
             dist,
             blur,
@@ -81,6 +125,69 @@ impl<'a> View<'a> {
     pub(crate) fn material(&self, p: u32) -> &Material {
         self.scene
             .material(self.scene.objects()[self.owner[p as usize] as usize].material)
+    }
+
+    /// The material and the shading normal at a hit, and the point where shadow rays start.
+    ///
+    /// `at` is the hit's surface point, `shift` the primitive's displacement at the ray's time,
+    /// `ray` the ray of depth `depth` that hit. The shading normal is on the geometric normal's
+    /// side; `None` where the geometric normal shades. Scenes without textures, colours and
+    /// normals take none of this work.
+    #[inline]
+    pub(crate) fn surface(
+        &self,
+        hit: &Hit,
+        at: &SurfacePoint,
+        shift: Vec3,
+        ray: &Ray,
+        depth: u32,
+    ) -> (Material, Option<Vec3>, Vec3) {
+        let p = hit.primitive;
+        if !self.textured && !self.smooth {
+            return (*self.material(p), None, at.point);
+        }
+        self.varying(hit, at, shift, ray, depth)
+    }
+
+    /// [`View::surface`] where materials or normals vary.
+    fn varying(
+        &self,
+        hit: &Hit,
+        at: &SurfacePoint,
+        shift: Vec3,
+        ray: &Ray,
+        depth: u32,
+    ) -> (Material, Option<Vec3>, Vec3) {
+        let p = hit.primitive;
+        let o = self.owner[p as usize] as usize;
+        let object = &self.scene.objects()[o];
+        let face = (p - self.first[o]) as usize;
+        let attrs = object.attributes(face, hit.uv);
+        let (normal, lit) = match &object.shape {
+            Shape::Mesh(m) if attrs.normal.is_some() => {
+                let b = hit.barycentrics();
+                let lifted = m.terminator_point(face, b, at.point - shift) + shift;
+                (attrs.normal, lifted)
+            }
+            _ => (None, at.point),
+        };
+        let material = if self.textured {
+            // The ray cone of a camera ray (Akenine-Möller et al. 2019): its width at the hit
+            // is the distance times the spread of one camera sample, over the cosine.
+            let footprint = match &object.shape {
+                Shape::Mesh(m) if depth == 0 && self.mip[object.material] => {
+                    let len = ray.direction.length();
+                    let cos = (at.normal.dot(ray.direction) / len).abs().max(0.1);
+                    let cone = hit.t * len * self.spread / cos;
+                    m.uv_scale(face).map(|s| cone * s)
+                }
+                _ => None,
+            };
+            self.scene.material_at(object.material, &attrs, footprint)
+        } else {
+            *self.scene.material(object.material)
+        };
+        (material, normal, lit)
     }
 
     /// The name of the object of primitive `p`.

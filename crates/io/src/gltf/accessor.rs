@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use glam::Vec3;
+use glam::{Vec2, Vec3, Vec4};
 use gltf::accessor::{DataType, Dimensions};
 
 use super::file::{invalid, unsupported};
@@ -125,6 +125,88 @@ pub(super) fn read_vec3(
                 f32::from_bits(le_u32(&e[4..])),
                 f32::from_bits(le_u32(&e[8..])),
             )
+        })
+        .collect())
+}
+
+/// Reads a `VEC2` accessor of `FLOAT`, or of normalized unsigned bytes or shorts (`c / 255`,
+/// `c / 65535`): `TEXCOORD_n`.
+pub(super) fn read_vec2(
+    at: &Use<'_>,
+    accessor: &gltf::Accessor<'_>,
+    buffers: &[Vec<u8>],
+) -> Result<Vec<Vec2>, LoadError> {
+    let v = read_normalized(at, accessor, buffers, &[Dimensions::Vec2])?;
+    Ok(v.into_iter().map(|c| Vec2::new(c[0], c[1])).collect())
+}
+
+/// Reads a `VEC3` or `VEC4` accessor of `FLOAT`, or of normalized unsigned bytes or shorts:
+/// `COLOR_n`, as RGBA (a `VEC3`'s alpha is 1).
+pub(super) fn read_color(
+    at: &Use<'_>,
+    accessor: &gltf::Accessor<'_>,
+    buffers: &[Vec<u8>],
+) -> Result<Vec<Vec4>, LoadError> {
+    let v = read_normalized(at, accessor, buffers, &[Dimensions::Vec3, Dimensions::Vec4])?;
+    Ok(v.into_iter().map(Vec4::from_array).collect())
+}
+
+/// Reads an accessor of one of the `dimensions`, of `FLOAT` or normalized `UNSIGNED_BYTE` or
+/// `UNSIGNED_SHORT` components (the types the core specification allows for texture
+/// coordinates and colours), each element padded to four components with `(0, 0, 0, 1)`.
+fn read_normalized(
+    at: &Use<'_>,
+    accessor: &gltf::Accessor<'_>,
+    buffers: &[Vec<u8>],
+    dimensions: &[Dimensions],
+) -> Result<Vec<[f32; 4]>, LoadError> {
+    let n = match accessor.dimensions() {
+        d if !dimensions.contains(&d) => {
+            return Err(invalid(
+                at.path,
+                at.table(accessor),
+                "type",
+                format!("{d:?} (expected one of {dimensions:?})"),
+            ));
+        }
+        Dimensions::Vec2 => 2,
+        Dimensions::Vec3 => 3,
+        _ => 4,
+    };
+    let size = match accessor.data_type() {
+        DataType::F32 => 4,
+        DataType::U8 if accessor.normalized() => 1,
+        DataType::U16 if accessor.normalized() => 2,
+        other => {
+            return Err(unsupported(
+                at.path,
+                format!(
+                    "{}: {other:?} components{} (only FLOAT, or normalized UNSIGNED_BYTE or \
+                     UNSIGNED_SHORT; quantized attributes need KHR_mesh_quantization)",
+                    at.table(accessor),
+                    if accessor.normalized() {
+                        ", normalized"
+                    } else {
+                        ""
+                    }
+                ),
+            ));
+        }
+    };
+    let (bytes, stride) = elements(at, accessor, buffers, n * size)?;
+    Ok((0..accessor.count())
+        .map(|i| {
+            let e = &bytes[i * stride..];
+            let mut v = [0.0, 0.0, 0.0, 1.0];
+            for (k, c) in v.iter_mut().take(n).enumerate() {
+                let b = &e[k * size..];
+                *c = match size {
+                    1 => f32::from(b[0]) / 255.0,
+                    2 => f32::from(u16::from_le_bytes([b[0], b[1]])) / 65535.0,
+                    _ => f32::from_bits(le_u32(b)),
+                };
+            }
+            v
         })
         .collect())
 }

@@ -196,33 +196,7 @@ fn read_buffers(
                     )
                 })?
                 .to_vec(),
-            gltf::buffer::Source::Uri(uri) if uri.starts_with("data:") => {
-                gltf::buffer::Data::from_source(buffer.source(), None)
-                    .map_err(|e| invalid(path, table(), "uri", format!("bad data URI: {e}")))?
-                    .0
-            }
-            gltf::buffer::Source::Uri(uri) if uri.contains(':') => {
-                return Err(unsupported(
-                    path,
-                    format!(
-                        "{}: URI scheme of `{}` (only data: URIs and relative paths)",
-                        table(),
-                        uri
-                    ),
-                ));
-            }
-            gltf::buffer::Source::Uri(uri) => {
-                let relative = percent_decode(uri).ok_or_else(|| {
-                    invalid(
-                        path,
-                        table(),
-                        "uri",
-                        format!("`{uri}` is not valid percent-encoded UTF-8"),
-                    )
-                })?;
-                let file: PathBuf = path.parent().unwrap_or(Path::new("")).join(relative);
-                read_file(&file)?
-            }
+            gltf::buffer::Source::Uri(uri) => read_uri(path, &table(), uri)?.0,
         };
         if data.len() < buffer.length() {
             return Err(invalid(
@@ -239,6 +213,39 @@ fn read_buffers(
         buffers.push(data);
     }
     Ok(buffers)
+}
+
+/// The bytes of `uri` (of the object `table`, for errors): a `data:` URI (base64), or a file
+/// relative to the glTF file `path` (percent-decoded, read with the size limit; errors name
+/// that file), with the file's path.
+pub(super) fn read_uri(
+    path: &Path,
+    table: &str,
+    uri: &str,
+) -> Result<(Vec<u8>, Option<PathBuf>), LoadError> {
+    if uri.starts_with("data:") {
+        let source = gltf::buffer::Source::Uri(uri);
+        let data = gltf::buffer::Data::from_source(source, None)
+            .map_err(|e| invalid(path, table, "uri", format!("bad data URI: {e}")))?;
+        return Ok((data.0, None));
+    }
+    if uri.contains(':') {
+        return Err(unsupported(
+            path,
+            format!("{table}: URI scheme of `{uri}` (only data: URIs and relative paths)"),
+        ));
+    }
+    let relative = percent_decode(uri).ok_or_else(|| {
+        invalid(
+            path,
+            table,
+            "uri",
+            format!("`{uri}` is not valid percent-encoded UTF-8"),
+        )
+    })?;
+    let file: PathBuf = path.parent().unwrap_or(Path::new("")).join(relative);
+    let data = read_file(&file)?;
+    Ok((data, Some(file)))
 }
 
 /// Decodes `%XX` escapes (RFC 3986); `None` if an escape is malformed or the result is not UTF-8.

@@ -4,7 +4,7 @@
 use std::path::Path;
 
 use glam::Vec3;
-use strahl_scene::Material;
+use strahl_scene::{Maps, Material};
 
 use super::file::invalid;
 use crate::error::LoadError;
@@ -42,8 +42,10 @@ impl Pbr {
         emissive_strength: 1.0,
     };
 
-    /// Reads and range-checks a glTF material; `table` names it in errors. Textures, vertex
-    /// colours and the alpha channel are not read: the returned notes say which were ignored.
+    /// Reads and range-checks a glTF material's factors; `table` names it in errors. The
+    /// colour and metallic-roughness textures are read by [`super::texture::Images::maps`];
+    /// the returned notes list what is not read at all (normal, occlusion and transmission
+    /// textures, a non-opaque alpha mode).
     pub(super) fn read(
         path: &Path,
         table: &str,
@@ -101,18 +103,12 @@ impl Pbr {
         let mut texture = |name: &str, present: bool| {
             if present {
                 notes.push(format!(
-                    "{table}: {name} (textures are not supported; the factor alone is used)"
+                    "{table}: {name} (not supported; the factor alone is used)"
                 ));
             }
         };
-        texture("baseColorTexture", pbr.base_color_texture().is_some());
-        texture(
-            "metallicRoughnessTexture",
-            pbr.metallic_roughness_texture().is_some(),
-        );
         texture("normalTexture", m.normal_texture().is_some());
         texture("occlusionTexture", m.occlusion_texture().is_some());
-        texture("emissiveTexture", m.emissive_texture().is_some());
         texture(
             "transmissionTexture",
             m.transmission()
@@ -147,6 +143,7 @@ impl Pbr {
             ior: if self.ior == 0.0 { 1.0 } else { self.ior },
             gloss,
             emission: self.emissive * self.emissive_strength,
+            maps: Maps::default(),
         }
     }
 }

@@ -22,6 +22,10 @@
 //! | `KHR_lights_punctual` spot and directional lights | skipped, listed in [`GltfReport::skipped`] |
 //! | material (by index) | one strahl material per glTF material, named `name` or `#index` (see below) |
 //! | primitive without a material | the material `#default`: glTF's default material (white, metallic 1, roughness 1) |
+//! | `NORMAL` (`VEC3` of `FLOAT`) | the mesh's shading normals ([`Mesh::normals`](strahl_scene::Mesh::normals)), placed by the inverse transpose of the world transform; a NaN or zero normal is repaired by the scene (the face's normal is used there) and counted in [`Scene::repaired_normals`](strahl_scene::Scene::repaired_normals); without `NORMAL` the mesh is faceted |
+//! | `TEXCOORD_0` (`VEC2` of `FLOAT`, or of normalized `UNSIGNED_BYTE` / `UNSIGNED_SHORT`: `c/255`, `c/65535`) | the mesh's texture coordinates ([`Mesh::uvs`](strahl_scene::Mesh::uvs)), as they are: glTF's v runs down the image, as strahl's does; further sets (`TEXCOORD_1`, …) are not read |
+//! | `COLOR_0` (`VEC3` or `VEC4`, `FLOAT` or normalized `UNSIGNED_BYTE` / `UNSIGNED_SHORT`) | the mesh's linear RGBA vertex colours ([`Mesh::colors`](strahl_scene::Mesh::colors); a `VEC3`'s alpha is 1), which multiply ρ; further sets are not read |
+//! | no point light strahl reads and no object with an emitting material | a uniform white [`Environment`] of radiance 1 (what glTF viewers light such a file with), said in [`GltfReport::notes`] |
 //!
 //! Names: a node, mesh or material is called by its `name` when that name is unique among
 //! its kind and does not start with `#`, as `{name}#{index}` when it is a duplicate (or starts
@@ -35,7 +39,7 @@
 //! (`KHR_materials_ior`, default 1.5) and its normal-incidence Fresnel reflectance
 //! `F₀ = ((η − 1)/(η + 1))²` (0.04 for η = 1.5; 1 for the special value η = 0):
 //!
-//! | strahl [`Material`](strahl_scene::Material) field | value |
+//! | strahl [`Material`] field | value |
 //! | --- | --- |
 //! | `diffuse` ρ | `(1 − F₀)(1 − m)(1 − t) · c`, each channel at most 0.999 (strahl needs ρ < 1; only η ≈ 1 with c = 1 reaches it) |
 //! | `specular` kₛ | `F₀ (1 − m) + m · c` (glTF's `mix(F₀, c, m)`) |
@@ -49,10 +53,30 @@
 //! The factors (1 − F₀) follow the glTF specification's `fresnel_mix` at normal incidence: the
 //! light a dielectric does not reflect specularly is shared between its diffuse and its
 //! transmitted layer. kₛ (direct light) and k_r (traced reflection) are two parts of the one
-//! specular lobe, as in Whitted's model. Not read: textures (any texture is listed in
-//! [`GltfReport::ignored`] and its factor used alone), vertex colours, the alpha channel and
-//! `alphaMode` (surfaces are opaque; non-opaque modes are listed), `doubleSided`, normals,
-//! skins, morph targets and animations (the base positions are used).
+//! specular lobe, as in Whitted's model. Not read: the alpha channel and `alphaMode`
+//! (surfaces are opaque; non-opaque modes, `MASK` among them, are listed in
+//! [`GltfReport::ignored`]), `doubleSided`, skins, morph targets and animations (the base
+//! positions are used).
+//!
+//! # Textures
+//!
+//! | glTF | strahl |
+//! | --- | --- |
+//! | `baseColorTexture` (sRGB) | [`Maps::diffuse`](strahl_scene::Maps::diffuse): ρ above stays the factor's, and the texture and `COLOR_0` multiply it at each point (`ρ(uv) = ρ ⊙ T(uv) ⊙ c`, the specification's `baseColorFactor × baseColorTexture × COLOR_0`); in a material with metallic m > 0 the metallic part (kₛ, k_r) keeps the factor alone, which is listed |
+//! | `emissiveTexture` (sRGB) | [`Maps::emission`](strahl_scene::Maps::emission): `L_e(uv) = emissiveFactor × emissiveStrength × T(uv)` |
+//! | `metallicRoughnessTexture` (linear) | its means over the image multiply the factors before the mapping above: `m = metallicFactor × mean(B)`, `r = roughnessFactor × mean(G)`; strahl's materials have one metallic and roughness, so the variation is lost and the texture is listed in [`GltfReport::ignored`] with the means |
+//! | `normalTexture`, `occlusionTexture`, `transmissionTexture` | not read, listed in [`GltfReport::ignored`] |
+//! | a texture reference with `texCoord` ≠ 0 | not read (only `TEXCOORD_0` is), listed; the factor alone is used |
+//! | image `uri`: a `data:` URI (base64), or a file relative to the glTF file's folder (percent-decoded) | the bytes, decoded as PNG or JPEG by their content ([`crate::texture`]; `mimeType` is not needed), at most [`strahl_scene::MAX_TEXELS`] texels |
+//! | image `bufferView` (GLB, or any buffer) | the same, from the view's bytes |
+//! | sampler `wrapS` `REPEAT`, `CLAMP_TO_EDGE`, `MIRRORED_REPEAT` | [`Wrap::Repeat`](strahl_scene::Wrap::Repeat), [`Wrap::Clamp`](strahl_scene::Wrap::Clamp), [`Wrap::Mirror`](strahl_scene::Wrap::Mirror); strahl has one wrap mode per texture, so a different `wrapT` is listed and `wrapS` used for both |
+//! | `magFilter` and `minFilter` both `NEAREST` | [`Filter::Nearest`](strahl_scene::Filter::Nearest) |
+//! | `minFilter` `NEAREST` or `LINEAR` (otherwise) | [`Filter::Bilinear`](strahl_scene::Filter::Bilinear) |
+//! | `minFilter` `*_MIPMAP_*` or absent (no sampler) | [`Filter::Trilinear`](strahl_scene::Filter::Trilinear) (mip-mapped) |
+//!
+//! A glTF texture used by several materials is decoded once and is one scene texture, named by
+//! the texture's `name`, else its image's `name`, else the image's file, else `#INDEX`.
+//! `KHR_texture_transform` is not read.
 //!
 //! # Units
 //!
@@ -70,27 +94,35 @@
 //! primitive, accessor or material: [`LoadError::Syntax`] for malformed JSON or a truncated
 //! GLB; [`LoadError::Invalid`] for what `gltf`'s validation rejects (missing fields, indices
 //! out of range), accessors that do not fit their buffers, out-of-range factors and NaN
-//! transforms; [`LoadError::Io`] naming an external buffer file that cannot be read;
+//! transforms, an attribute (`NORMAL`, `TEXCOORD_0`, `COLOR_0`) whose count is not the
+//! `POSITION` count, an image with neither or both of `uri` and `bufferView`;
+//! [`LoadError::Io`] naming an external buffer or image file that cannot be read;
+//! [`LoadError::Syntax`] naming an image file (or the glTF file and `images[N]`) that is not
+//! a decodable PNG or JPEG, [`LoadError::Limits`] for one of more than
+//! [`strahl_scene::MAX_TEXELS`] texels;
 //! [`LoadError::Unsupported`] for unsupported required extensions, sparse or quantized
-//! accessors and projective node matrices; [`LoadError::Limits`] beyond
+//! accessors (integer texture coordinates or colours that are not normalized), image formats
+//! other than PNG and JPEG, and projective node matrices; [`LoadError::Limits`] beyond
 //! [`strahl_scene::MAX_PRIMITIVES`] triangles in all; [`LoadError::Scene`] for what the
-//! [`SceneBuilder`](strahl_scene::SceneBuilder) rejects, such as a NaN vertex (naming the
-//! object) or a vertex index out of range.
+//! [`SceneBuilder`](strahl_scene::SceneBuilder) rejects, such as a NaN vertex, texture
+//! coordinate or colour (naming the object) or a vertex index out of range.
 
 mod accessor;
 mod file;
 mod material;
+mod texture;
 mod walk;
 
 use std::collections::HashSet;
 use std::path::Path;
 
 use glam::Vec3;
-use strahl_scene::{Camera, Scene};
+use strahl_scene::{Camera, Environment, Material, Scene};
 
 use crate::error::LoadError;
 use file::invalid;
 use material::Pbr;
+use texture::Images;
 use walk::Walk;
 
 /// The resolution's height (and the width without an aspect ratio) of a glTF camera and of
@@ -106,9 +138,13 @@ pub struct GltfReport {
     /// Parts not loaded at all: non-triangle primitives, primitives under a singular
     /// transform, spot and directional lights, orthographic and further cameras.
     pub skipped: Vec<String>,
-    /// Properties loaded without some of their data: textures, non-opaque alpha modes,
-    /// skins and morph targets.
+    /// Properties loaded without some of their data: normal, occlusion and transmission
+    /// textures, what the metallic-roughness texture varies, non-opaque alpha modes, skins
+    /// and morph targets.
     pub ignored: Vec<String>,
+    /// What strahl added or decided that the file does not say, e.g. the uniform white
+    /// environment of a file without lights.
+    pub notes: Vec<String>,
 }
 
 /// Loads a glTF 2.0 file (`.gltf` or `.glb`) as a scene, by the mapping of the
@@ -137,10 +173,25 @@ pub fn load_gltf_with_report(path: impl AsRef<Path>) -> Result<(Scene, GltfRepor
     let material_names = labels(doc.materials().map(|m| m.name()).collect());
 
     let mut builder = Scene::builder();
+    let mut images = Images::new(path, doc, &loaded.buffers);
+    let mut materials = Vec::with_capacity(material_names.len());
     for (material, name) in doc.materials().zip(&material_names) {
-        let (pbr, notes) = Pbr::read(path, &format!("material \"{name}\""), &material)?;
+        let table = format!("material \"{name}\"");
+        let (mut pbr, notes) = Pbr::read(path, &table, &material)?;
         report.ignored.extend(notes);
-        builder = builder.material(name.clone(), pbr.to_material());
+        let maps = images.maps(
+            &mut builder,
+            &table,
+            &material,
+            &mut pbr,
+            &mut report.ignored,
+        )?;
+        let m = Material {
+            maps,
+            ..pbr.to_material()
+        };
+        materials.push(m);
+        builder = builder.material(name.clone(), m);
     }
 
     let mut walk = Walk {
@@ -182,6 +233,28 @@ pub fn load_gltf_with_report(path: impl AsRef<Path>) -> Result<(Scene, GltfRepor
 
     if uses_default {
         builder = builder.material(DEFAULT_MATERIAL, Pbr::DEFAULT.to_material());
+    }
+    let emits = objects.iter().any(|o| {
+        material_names
+            .iter()
+            .position(|n| *n == o.material)
+            .is_some_and(|i| materials[i].is_emissive())
+    });
+    if lights.is_empty() && !emits {
+        builder = builder.environment(Environment::uniform(Vec3::ONE));
+        report.notes.push(format!(
+            "the file has no light{}: it is lit by a uniform white environment of radiance 1 \
+             (glTF viewers' default)",
+            if report
+                .skipped
+                .iter()
+                .any(|s| s.ends_with("light (only point lights)"))
+            {
+                " strahl reads (its spot and directional lights are skipped)"
+            } else {
+                ""
+            }
+        ));
     }
     for object in objects {
         builder = builder.object(object);

@@ -213,6 +213,34 @@ impl Walk<'_> {
             return Err(invalid(self.path, place, "POSITION", "missing"));
         };
         let positions = accessor::read_vec3(&at("POSITION"), &positions, self.buffers)?;
+        let count = positions.len();
+        let check = |key: &str, n: usize| {
+            if n == count {
+                Ok(())
+            } else {
+                Err(invalid(
+                    self.path,
+                    place.clone(),
+                    key,
+                    format!(
+                        "{n} values for {count} vertices (POSITION): glTF attributes have one value per vertex"
+                    ),
+                ))
+            }
+        };
+        let mut mesh = Mesh::default();
+        if let Some(a) = primitive.get(&gltf::Semantic::Normals) {
+            mesh.normals = accessor::read_vec3(&at("NORMAL"), &a, self.buffers)?;
+            check("NORMAL", mesh.normals.len())?;
+        }
+        if let Some(a) = primitive.get(&gltf::Semantic::TexCoords(0)) {
+            mesh.uvs = accessor::read_vec2(&at("TEXCOORD_0"), &a, self.buffers)?;
+            check("TEXCOORD_0", mesh.uvs.len())?;
+        }
+        if let Some(a) = primitive.get(&gltf::Semantic::Colors(0)) {
+            mesh.colors = accessor::read_color(&at("COLOR_0"), &a, self.buffers)?;
+            check("COLOR_0", mesh.colors.len())?;
+        }
         let indices = match primitive.indices() {
             Some(a) => accessor::read_indices(&at("indices"), &a, self.buffers)?,
             None => (0..positions.len() as u32).collect(),
@@ -248,7 +276,16 @@ impl Walk<'_> {
             unique = format!("{name}~{n}");
         }
         self.objects.push(
-            ObjectDesc::mesh(unique, Mesh::new(positions, faces), material).transformed(*world),
+            ObjectDesc::mesh(
+                unique,
+                Mesh {
+                    positions,
+                    indices: faces,
+                    ..mesh
+                },
+                material,
+            )
+            .transformed(*world),
         );
         Ok(())
     }

@@ -1,16 +1,132 @@
-//! The MTL side of the OBJ loader: checking what `tobj` would misread, and mapping an MTL
-//! entry onto a strahl [`Material`] (the table is in the parent module's docs).
+//! The MTL side of the OBJ loader: checking what `tobj` would misread, mapping an MTL entry
+//! onto a strahl [`Material`], and finding its texture maps (the tables are in the parent
+//! module's docs).
 
-use std::path::Path;
+use std::path::{Path, PathBuf};
 
 use glam::Vec3;
-use strahl_scene::Material;
+use strahl_scene::{Maps, Material, Wrap};
 
 use super::{invalid, syntax};
 use crate::LoadError;
 
-/// The material of an MTL entry (see the [`obj` module docs](crate::obj) for the mapping).
-pub(super) fn material(file: &Path, m: &tobj::Material) -> Result<Material, LoadError> {
+/// The largest diffuse reflectance: strahl needs ρ < 1, so a `map_Kd` without `Kd` gets this.
+const MAX_DIFFUSE: f32 = 0.999;
+
+/// A texture map statement strahl reads: its key, the image file (relative to the MTL file's
+/// folder) and the wrap mode (`-clamp on`: clamp, else repeat).
+#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+pub(super) struct MapFile {
+    pub(super) key: &'static str,
+    pub(super) file: PathBuf,
+    pub(super) wrap: Wrap,
+}
+
+/// The texture maps of an MTL entry that strahl reads.
+#[derive(Clone, Debug, Default)]
+pub(super) struct MapFiles {
+    /// `map_Kd`.
+    pub(super) diffuse: Option<MapFile>,
+    /// `map_Ks`.
+    pub(super) specular: Option<MapFile>,
+    /// `map_Ke`.
+    pub(super) emission: Option<MapFile>,
+}
+
+/// The `map_Kd`, `map_Ks` and `map_Ke` statements of MTL entry `m` of file `file` (keys in any
+/// case), their options parsed: `-clamp on|off` sets the wrap mode; `-blendu`, `-blendv`,
+/// `-bm`, `-boost`, `-cc`, `-imfchan`, `-mm`, `-o`, `-s`, `-t` and `-texres` are accepted and
+/// ignored; another option is an error.
+pub(super) fn map_files(file: &Path, m: &tobj::Material) -> Result<MapFiles, LoadError> {
+    let table = format!("newmtl {}", m.name);
+    let unknown = |key: &str| {
+        m.unknown_param
+            .iter()
+            .find(|(k, _)| k.eq_ignore_ascii_case(key))
+            .map(|(_, v)| v.clone())
+    };
+    let dir = file.parent().unwrap_or(Path::new(""));
+    let parse = |key: &'static str, value: Option<String>| -> Result<Option<MapFile>, LoadError> {
+        let Some(value) = value else { return Ok(None) };
+        let (name, wrap) = map_statement(&value).map_err(|e| invalid(file, &table, key, e))?;
+        let relative = PathBuf::from(&name);
+        let mut path = dir.join(&relative);
+        // Windows exporters write `dir\\file.png`.
+        if !path.exists() && name.contains('\\') {
+            path = dir.join(name.replace('\\', "/"));
+        }
+        Ok(Some(MapFile {
+            key,
+            file: path,
+            wrap,
+        }))
+    };
+    Ok(MapFiles {
+        diffuse: parse(
+            "map_Kd",
+            m.diffuse_texture.clone().or_else(|| unknown("map_Kd")),
+        )?,
+        specular: parse(
+            "map_Ks",
+            m.specular_texture.clone().or_else(|| unknown("map_Ks")),
+        )?,
+        emission: parse("map_Ke", unknown("map_Ke"))?,
+    })
+}
+
+/// The file name and wrap mode of a texture map statement's arguments `[options] file` (the
+/// file name may contain spaces).
+fn map_statement(value: &str) -> Result<(String, Wrap), String> {
+    fn split(s: &str) -> (&str, &str) {
+        let s = s.trim_start();
+        let end = s.find(char::is_whitespace).unwrap_or(s.len());
+        (&s[..end], s[end..].trim_start())
+    }
+    let mut rest = value.trim();
+    let mut wrap = Wrap::Repeat;
+    while rest.starts_with('-') {
+        let (option, mut after) = split(rest);
+        let (min, max) = match option {
+            "-blendu" | "-blendv" | "-bm" | "-boost" | "-cc" | "-clamp" | "-imfchan"
+            | "-texres" => (1, 1),
+            "-mm" => (2, 2),
+            "-o" | "-s" | "-t" => (1, 3),
+            other => return Err(format!("unknown texture option `{other}`")),
+        };
+        let mut args = Vec::new();
+        while args.len() < max {
+            let (word, next) = split(after);
+            if word.is_empty() || (args.len() >= min && word.parse::<f32>().is_err()) {
+                break;
+            }
+            args.push(word);
+            after = next;
+        }
+        if args.len() < min {
+            return Err(format!("`{option}` needs {min} argument(s)"));
+        }
+        if option == "-clamp" {
+            wrap = match args[0] {
+                "on" => Wrap::Clamp,
+                "off" => Wrap::Repeat,
+                other => return Err(format!("`-clamp {other}`: expected on or off")),
+            };
+        }
+        rest = after;
+    }
+    if rest.is_empty() {
+        return Err("no image file after the options".into());
+    }
+    Ok((rest.to_string(), wrap))
+}
+
+/// The material of an MTL entry with the texture maps `maps` (see the [`obj` module
+/// docs](crate::obj) for the mapping; the maps' textures are set by the caller).
+pub(super) fn material(
+    file: &Path,
+    m: &tobj::Material,
+    maps: &MapFiles,
+) -> Result<Material, LoadError> {
     let table = format!("newmtl {}", m.name);
     let err = |key: &str, msg: String| invalid(file, &table, key, msg);
     let check = |key: &str, v: f32, hi: f32, open: bool| -> Result<f32, LoadError> {
@@ -39,10 +155,24 @@ pub(super) fn material(file: &Path, m: &tobj::Material) -> Result<Material, Load
             format!("{illum} is not an illumination model (0–10)"),
         ));
     }
-    let diffuse = rgb("Kd", m.diffuse, 1.0, true)?;
-    let ks = rgb("Ks", m.specular, 1.0, false)?;
+    // A map without its colour: the colour defaults to (nearly) one, so the map alone shows.
+    let or_map = |v: Option<[f32; 3]>, map: &Option<MapFile>, one: f32| {
+        v.or_else(|| map.as_ref().map(|_| [one; 3]))
+    };
+    let diffuse = rgb(
+        "Kd",
+        or_map(m.diffuse, &maps.diffuse, MAX_DIFFUSE),
+        1.0,
+        true,
+    )?;
+    let ks = rgb("Ks", or_map(m.specular, &maps.specular, 1.0), 1.0, false)?;
     let ns = check("Ns", m.shininess.unwrap_or(0.0), f32::INFINITY, false)?;
-    let emission = rgb("Ke", m.emissive, f32::INFINITY, false)?;
+    let emission = rgb(
+        "Ke",
+        or_map(m.emissive, &maps.emission, 1.0),
+        f32::INFINITY,
+        false,
+    )?;
     let ior = m.optical_density.unwrap_or(1.0);
     if !(ior.is_finite() && ior > 0.0) {
         return Err(err(
@@ -79,6 +209,7 @@ pub(super) fn material(file: &Path, m: &tobj::Material) -> Result<Material, Load
         ior,
         gloss: 0.0,
         emission,
+        maps: Maps::default(),
     })
 }
 

@@ -22,7 +22,8 @@ use crate::LoadError;
 /// Materials are written with their non-default keys, the camera with its lens and shutter
 /// when set, the point lights, and `[render]` when the background or ambient term is not
 /// zero. Meshes are written exactly: every vertex in order (also unused ones), every face
-/// with its indices, so [`crate::load_toml`] gives back a scene equal (`==`) to `scene`.
+/// with its indices, so [`crate::load_toml`] gives back the same scene (`==`, but for the
+/// last bit of shading normals, below).
 ///
 /// ```
 /// let scene = strahl_scene::presets::cornell_box();
@@ -33,9 +34,18 @@ use crate::LoadError;
 /// # Ok::<(), strahl_io::LoadError>(())
 /// ```
 ///
+/// Shading normals and texture coordinates go to the OBJ files (one `vn` and one `vt` per
+/// vertex, faces `f a/a/a`) and read back with the mesh (the TOML format's default
+/// `normals = "file"`): texture coordinates bit for bit (for |v| ≥ 2⁻³⁰ or v = 0, where
+/// `1 − v` is exact in f64), shading normals to within an ulp, since the scene normalises
+/// them again when it is built. A scene without shading normals reads back equal (`==`).
+///
 /// # Errors
 /// [`LoadError::Io`] if `name` is not a plain file name (empty, or with a path separator or
-/// `..`), or if a file cannot be written.
+/// `..`), or if a file cannot be written; [`LoadError::Unsupported`] (naming the material or
+/// object, before anything is written) for what the format cannot hold: a material with
+/// textures (the texture images are not written), a mesh with vertex colours, an environment
+/// light.
 pub fn write_toml(scene: &Scene, dir: impl AsRef<Path>, name: &str) -> Result<PathBuf, LoadError> {
     let dir = dir.as_ref();
     let toml_path = dir.join(format!("{name}.toml"));
@@ -47,6 +57,31 @@ pub fn write_toml(scene: &Scene, dir: impl AsRef<Path>, name: &str) -> Result<Pa
                 "the scene name must be a plain file name",
             ),
         });
+    }
+    // What the format cannot hold is refused before anything is written.
+    let unsupported = |what: String| LoadError::Unsupported {
+        path: toml_path.clone(),
+        what,
+    };
+    if let Some((n, _)) = scene.materials().iter().find(|(_, m)| !m.maps.is_empty()) {
+        return Err(unsupported(format!(
+            "material {n:?} has textures: write_toml does not write textures"
+        )));
+    }
+    for o in scene.objects() {
+        if let Shape::Mesh(m) = &o.shape {
+            if m.has_colors() {
+                return Err(unsupported(format!(
+                    "object {:?} has vertex colours: OBJ files hold none",
+                    o.name
+                )));
+            }
+        }
+    }
+    if scene.environment().is_some() {
+        return Err(unsupported(
+            "the scene has an environment light: the format has none".into(),
+        ));
     }
     std::fs::create_dir_all(dir).map_err(|source| LoadError::Io {
         path: dir.to_path_buf(),
@@ -162,15 +197,29 @@ fn material(out: &mut String, name: &str, m: &Material) {
     }
 }
 
-/// An OBJ file of `mesh`: one `v` line per vertex, in order, and one `f` line per face
-/// (1-based indices).
+/// An OBJ file of `mesh`: one `v` line per vertex, in order, its texture coordinates as one
+/// `vt u v` line per vertex (`v = 1 − v_strahl`, computed and written in f64, so that the
+/// reader's `1 − v` gives the value back) and its normals as one `vn` line per vertex, and one
+/// `f` line per face (1-based indices, the same index for `v`, `vt` and `vn`).
 pub(crate) fn obj_text(mesh: &Mesh) -> String {
     let mut out = String::from("# Written by strahl-io.\n");
     for p in &mesh.positions {
         let _ = writeln!(out, "v {:?} {:?} {:?}", p.x, p.y, p.z);
     }
+    for t in &mesh.uvs {
+        let _ = writeln!(out, "vt {:?} {:?}", t.x, 1.0 - f64::from(t.y));
+    }
+    for n in &mesh.normals {
+        let _ = writeln!(out, "vn {:?} {:?} {:?}", n.x, n.y, n.z);
+    }
+    let corner = |i: u32| match (mesh.has_uvs(), mesh.has_normals()) {
+        (false, false) => format!("{}", i + 1),
+        (true, false) => format!("{0}/{0}", i + 1),
+        (false, true) => format!("{0}//{0}", i + 1),
+        (true, true) => format!("{0}/{0}/{0}", i + 1),
+    };
     for [a, b, c] in &mesh.indices {
-        let _ = writeln!(out, "f {} {} {}", a + 1, b + 1, c + 1);
+        let _ = writeln!(out, "f {} {} {}", corner(*a), corner(*b), corner(*c));
     }
     out
 }

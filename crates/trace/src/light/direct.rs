@@ -16,8 +16,11 @@ use crate::stats::RenderStats;
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Shading<'a> {
     pub(crate) at: &'a SurfacePoint,
-    /// The unit normal, turned toward the viewer.
+    /// The unit (shading) normal, turned toward the viewer.
     pub(crate) normal: Vec3,
+    /// The unit geometric normal on the viewer's side: a direction below it carries no light,
+    /// whatever the shading normal says.
+    pub(crate) geometric: Vec3,
     /// The unit direction of the ray that hit the point.
     pub(crate) eye: Vec3,
     pub(crate) material: &'a Material,
@@ -38,7 +41,7 @@ const BRDF_PAYS: f32 = 8.0 * std::f32::consts::PI;
 
 /// The power heuristic's weight of a sample of the strategy with density `a` (times its
 /// sample count) against the other's `b`: a² / (a² + b²).
-fn power_heuristic(a: f32, b: f32) -> f32 {
+pub(crate) fn power_heuristic(a: f32, b: f32) -> f32 {
     if !positive(a) {
         0.0
     } else if !positive(b) {
@@ -120,7 +123,7 @@ impl Estimator<'_> {
         ls.method.count(&mut stats.drawn.light_methods);
         let cos = self.s.normal.dot(ls.direction);
         let f = self.brdf(ls.direction);
-        if cos <= 0.0 || f == Vec3::ZERO {
+        if cos <= 0.0 || f == Vec3::ZERO || self.s.geometric.dot(ls.direction) <= 0.0 {
             return Vec3::ZERO;
         }
         let p_light = pmf * ls.pdf;
@@ -152,7 +155,7 @@ impl Estimator<'_> {
         let w_dir = self.lobes.sample(choice, u);
         let cos = self.s.normal.dot(w_dir);
         let p_brdf = self.lobes.pdf(w_dir);
-        if cos <= 0.0 || !positive(p_brdf) {
+        if cos <= 0.0 || !positive(p_brdf) || self.s.geometric.dot(w_dir) <= 0.0 {
             return Vec3::ZERO;
         }
         // From the point itself, not offset: the direction and the light point then agree

@@ -5,12 +5,14 @@
 mod brdf;
 mod direct;
 mod emitter;
+mod environment;
 mod lambert;
 mod settings;
 mod tree;
 
 pub(crate) use direct::{Shading, direct};
 pub(crate) use emitter::{Emitter, Receiver, Shape};
+pub(crate) use environment::EnvLight;
 pub use settings::{DirectLight, EmitterSampling, LightSelection, Strategy};
 
 use glam::Vec3;

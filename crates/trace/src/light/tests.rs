@@ -293,6 +293,7 @@ fn estimate(
         let s = Shading {
             at: &at,
             normal: n,
+            geometric: n,
             eye: -n,
             material: &material,
             primitive: u32::MAX,

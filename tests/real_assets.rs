@@ -1,0 +1,101 @@
+//! A real asset in every pipeline: the committed glTF model (`examples/assets/`, vertex
+//! normals, texture coordinates, base-colour textures, no light) loads with its default
+//! environment and renders in each pipeline; those that use the environment show the
+//! textures (the checker's two colours), radiosity (emitters only) says it is unlit.
+
+use strahl::combined::RadiosityTrace;
+use strahl::glam::Vec3;
+use strahl::radiosity::{Meshing, Radiosity};
+use strahl::raster::{Pipeline, Shading};
+use strahl::scene::{Image, LightUse, Scene, Unlit};
+use strahl::trace::{Distributed, Whitted};
+
+fn model() -> Scene {
+    let file = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/examples/assets/textured_sphere.gltf"
+    );
+    let (scene, report) =
+        strahl::io::load_gltf_with_report(file).expect("the committed model loads");
+    assert!(
+        !report.notes.is_empty(),
+        "the default environment is reported"
+    );
+    let scene = scene.with_resolution(48, 48).unwrap();
+    assert!(scene.environment().is_some());
+    assert_eq!(scene.textures().len(), 2);
+    assert!(scene.features().textures && scene.features().shading_normals);
+    scene
+}
+
+/// Every pixel finite; the mean and the spread (the checker shows as contrast between
+/// neighbouring pixels).
+fn check(name: &str, image: &Image) -> (f64, f64) {
+    let p = image.pixels();
+    assert!(
+        p.iter().all(|v| v.is_finite()),
+        "{name}: a non-finite pixel"
+    );
+    let lum = |v: &Vec3| f64::from(v.x + v.y + v.z) / 3.0;
+    let mean = p.iter().map(lum).sum::<f64>() / p.len() as f64;
+    let contrast = p
+        .windows(2)
+        .map(|w| (lum(&w[0]) - lum(&w[1])).abs())
+        .sum::<f64>()
+        / p.len() as f64;
+    (mean, contrast)
+}
+
+#[test]
+fn the_textured_model_renders_in_every_pipeline() {
+    let scene = model();
+    let geometry = strahl::geometry_of(&scene);
+    let raster = |shading| {
+        Pipeline {
+            shading,
+            ..Pipeline::default()
+        }
+        .render(&scene)
+        .unwrap()
+        .image
+    };
+    let rt = RadiosityTrace {
+        radiosity: Radiosity {
+            meshing: Meshing::PatchCount(300),
+            ..Radiosity::default()
+        },
+        tracer: Distributed::default(),
+    }
+    .render(&scene)
+    .unwrap();
+    let lit = [
+        (
+            "whitted",
+            Whitted::default().render(&scene, &geometry).image(),
+        ),
+        (
+            "distributed",
+            Distributed::default().render(&scene, &geometry).image(),
+        ),
+        ("gouraud", raster(Shading::Gouraud)),
+        ("phong", raster(Shading::Phong)),
+        ("radiosity-trace", rt.render.image()),
+    ];
+    for (name, image) in &lit {
+        let (mean, contrast) = check(name, image);
+        eprintln!("{name}: mean {mean:.4}, neighbour contrast {contrast:.4}");
+        assert!(mean > 0.1, "{name}: mean {mean}");
+        assert!(contrast > 0.01, "{name}: no texture visible ({contrast})");
+    }
+    // Radiosity takes emitters only: the environment does not light it, and it says so.
+    assert_eq!(scene.unlit(LightUse::Emitters), Some(Unlit::NoLight));
+    let solved = strahl::solve_radiosity(
+        &scene,
+        &Radiosity {
+            meshing: Meshing::PatchCount(300),
+            ..Radiosity::default()
+        },
+    )
+    .unwrap();
+    assert_eq!(solved.unlit, Some(Unlit::NoLight));
+}

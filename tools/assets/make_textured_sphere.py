@@ -1,0 +1,73 @@
+#!/usr/bin/env python3
+"""Writes examples/assets/textured_sphere.gltf: a UV sphere (32 rings) with its exact normals
+and texture coordinates on a floor quad, both with a base-colour texture (a 64 x 64 checker,
+embedded as a PNG data URI), no light (the loader then adds glTF viewers' white environment)
+and a perspective camera. Run from the repository root; the output is committed."""
+import base64, json, math, struct, zlib
+
+def png(w, h, rgb):
+    raw = b"".join(b"\0" + bytes(rgb[y * w * 3:(y + 1) * w * 3]) for y in range(h))
+    chunk = lambda t, d: struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xFFFFFFFF)
+    return (b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0))
+            + chunk(b"IDAT", zlib.compress(raw, 9)) + chunk(b"IEND", b""))
+
+def checker(n, a, b):
+    return [c for y in range(n) for x in range(n) for c in (a if (x // 8 + y // 8) % 2 else b)]
+
+rings = 32
+pos, nor, uv, idx = [], [], [], []
+for j in range(rings + 1):
+    t = math.pi * j / rings
+    for i in range(2 * rings + 1):
+        p = 2 * math.pi * i / (2 * rings)
+        d = (math.sin(t) * math.sin(p), math.cos(t), -math.sin(t) * math.cos(p))
+        pos.append((d[0], d[1] + 1.0, d[2])); nor.append(d); uv.append((i / (2 * rings), j / rings))
+row = 2 * rings + 1
+for j in range(rings):
+    for i in range(2 * rings):
+        a, b, c, d = j * row + i, (j + 1) * row + i, (j + 1) * row + i + 1, j * row + i + 1
+        idx += [a, d, b, b, d, c]
+floor = [(-4, 0, -4), (4, 0, -4), (4, 0, 4), (-4, 0, 4)]
+fuv = [(0, 0), (4, 0), (4, 4), (0, 4)]
+buf = b""
+views, accessors = [], []
+def add(data, fmt, count, comp, typ, target, minmax=None):
+    global buf
+    while len(buf) % 4: buf += b"\0"
+    views.append({"buffer": 0, "byteOffset": len(buf), "byteLength": len(data), "target": target})
+    buf += data
+    acc = {"bufferView": len(views) - 1, "componentType": comp, "count": count, "type": typ}
+    if minmax: acc["min"], acc["max"] = minmax
+    accessors.append(acc)
+    return len(accessors) - 1
+f32 = lambda v: b"".join(struct.pack("<" + "f" * len(x), *x) for x in v)
+def mesh_accessors(p, n, t, i):
+    lo = [min(q[k] for q in p) for k in range(3)]; hi = [max(q[k] for q in p) for k in range(3)]
+    a = {"POSITION": add(f32(p), None, len(p), 5126, "VEC3", 34962, (lo, hi)),
+         "TEXCOORD_0": add(f32(t), None, len(t), 5126, "VEC2", 34962)}
+    if n: a["NORMAL"] = add(f32(n), None, len(n), 5126, "VEC3", 34962)
+    ind = add(struct.pack("<%dI" % len(i), *i), None, len(i), 5125, "SCALAR", 34963)
+    return {"attributes": a, "indices": ind, "material": 0 if n else 1}
+sphere = mesh_accessors(pos, nor, uv, idx)
+ground = mesh_accessors([tuple(map(float, q)) for q in floor], [(0.0, 1.0, 0.0)] * 4, [tuple(map(float, q)) for q in fuv], [0, 2, 1, 0, 3, 2])
+uri = lambda data, mime: "data:%s;base64,%s" % (mime, base64.b64encode(data).decode())
+gltf = {
+    "asset": {"version": "2.0", "generator": "strahl tools/assets/make_textured_sphere.py"},
+    "scene": 0, "scenes": [{"nodes": [0, 1, 2]}],
+    "nodes": [{"name": "sphere", "mesh": 0}, {"name": "floor", "mesh": 1},
+              {"name": "camera", "camera": 0, "translation": [0.0, 1.6, 4.5],
+               "rotation": [-0.0871557, 0.0, 0.0, 0.9961947]}],
+    "cameras": [{"type": "perspective", "perspective": {"yfov": 0.7, "aspectRatio": 1.0, "znear": 0.1}}],
+    "meshes": [{"name": "sphere", "primitives": [sphere]}, {"name": "floor", "primitives": [ground]}],
+    "materials": [
+        {"name": "painted", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}, "metallicFactor": 0.0, "roughnessFactor": 0.6}},
+        {"name": "tiles", "pbrMetallicRoughness": {"baseColorTexture": {"index": 1}, "metallicFactor": 0.0, "roughnessFactor": 1.0}}],
+    "textures": [{"source": 0, "sampler": 0}, {"source": 1, "sampler": 0}],
+    "samplers": [{"magFilter": 9729, "minFilter": 9987, "wrapS": 10497, "wrapT": 10497}],
+    "images": [{"uri": uri(png(64, 64, checker(64, (200, 60, 40), (240, 220, 180))), "image/png")},
+               {"uri": uri(png(64, 64, checker(64, (90, 90, 100), (200, 200, 200))), "image/png")}],
+    "buffers": [{"byteLength": len(buf), "uri": uri(buf, "application/octet-stream")}],
+    "bufferViews": views, "accessors": accessors,
+}
+with open("examples/assets/textured_sphere.gltf", "w") as out:
+    json.dump(gltf, out, indent=1)
