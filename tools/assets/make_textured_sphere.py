@@ -41,15 +41,15 @@ def add(data, fmt, count, comp, typ, target, minmax=None):
     accessors.append(acc)
     return len(accessors) - 1
 f32 = lambda v: b"".join(struct.pack("<" + "f" * len(x), *x) for x in v)
-def mesh_accessors(p, n, t, i):
+def mesh_accessors(p, n, t, i, material):
     lo = [min(q[k] for q in p) for k in range(3)]; hi = [max(q[k] for q in p) for k in range(3)]
     a = {"POSITION": add(f32(p), None, len(p), 5126, "VEC3", 34962, (lo, hi)),
          "TEXCOORD_0": add(f32(t), None, len(t), 5126, "VEC2", 34962)}
     if n: a["NORMAL"] = add(f32(n), None, len(n), 5126, "VEC3", 34962)
     ind = add(struct.pack("<%dI" % len(i), *i), None, len(i), 5125, "SCALAR", 34963)
-    return {"attributes": a, "indices": ind, "material": 0 if n else 1}
-sphere = mesh_accessors(pos, nor, uv, idx)
-ground = mesh_accessors([tuple(map(float, q)) for q in floor], [(0.0, 1.0, 0.0)] * 4, [tuple(map(float, q)) for q in fuv], [0, 2, 1, 0, 3, 2])
+    return {"attributes": a, "indices": ind, "material": material}
+sphere = mesh_accessors(pos, nor, uv, idx, 0)
+ground = mesh_accessors([tuple(map(float, q)) for q in floor], [(0.0, 1.0, 0.0)] * 4, [tuple(map(float, q)) for q in fuv], [0, 2, 1, 0, 3, 2], 1)
 uri = lambda data, mime: "data:%s;base64,%s" % (mime, base64.b64encode(data).decode())
 gltf = {
     "asset": {"version": "2.0", "generator": "strahl tools/assets/make_textured_sphere.py"},

@@ -204,8 +204,9 @@ pub(crate) struct RenderArgs {
     /// The renderer.
     #[arg(long, value_enum, default_value_t = Pipeline::Whitted)]
     pub(crate) pipeline: Pipeline,
-    /// Light from far away, in place of the background: an equirectangular EXR image
-    /// (FILE.exr, the top row up) or a uniform radiance R,G,B [default: the scene's, if any].
+    /// Light from far away, in place of the background: an equirectangular image (EXR, or
+    /// PNG / JPEG in sRGB; the top row up) or a uniform radiance R,G,B [default: the scene's,
+    /// if any].
     #[arg(long, value_name = "FILE.exr|R,G,B")]
     pub(crate) environment: Option<String>,
     /// Image width in pixels [default: the scene camera's].

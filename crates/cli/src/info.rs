@@ -147,6 +147,9 @@ fn describe(scene: &Scene, name: &str) -> String {
         ("area lights", f.area_lights),
         ("aperture", f.aperture),
         ("motion", f.motion),
+        ("textures", f.textures),
+        ("shading normals", f.shading_normals),
+        ("environment", scene.environment().is_some()),
     ]
     .into_iter()
     .filter_map(|(n, v)| v.then_some(n))

@@ -10,7 +10,7 @@ use strahl::glam::Vec3;
 use strahl::io::image::{PngOptions, write_exr, write_png};
 use strahl::raster::{Pipeline as Raster, Shading, Stats};
 use strahl::sampling::{Pattern, PixelPattern};
-use strahl::scene::{Environment, Image, Scene, Texture};
+use strahl::scene::{Environment, Image, Scene};
 use strahl::trace::{
     Adaptive, Cancelled, Control, DirectLight, Distributed, EmitterSampling, LightSelection,
     Progress, RayTree, Render, Strategy, Whitted,
@@ -221,18 +221,13 @@ pub(crate) fn resized(scene: Scene, a: &RenderArgs) -> Result<Scene, Failure> {
         .map_err(|e| Failure(format!("--width {w} --height {h}: {e}")))
 }
 
-/// `--environment`: an EXR file, or three comma-separated radiances.
+/// `--environment`: an image file (EXR, PNG, JPEG), or three comma-separated radiances.
 fn environment(spec: &str) -> Result<Environment, Failure> {
     let numbers: Option<Vec<f32>> = spec.split(',').map(|v| v.trim().parse().ok()).collect();
     if let Some([r, g, b]) = numbers.as_deref() {
         return Ok(Environment::uniform(Vec3::new(*r, *g, *b)));
     }
-    let image = strahl::io::image::read_exr(spec)
-        .map_err(|e| Failure(format!("--environment {spec}: {e}")))?;
-    let texels = image.pixels().iter().map(|p| p.extend(1.0)).collect();
-    let texture = Texture::new(image.width(), image.height(), texels)
-        .map_err(|e| Failure(format!("--environment {spec}: {e}")))?;
-    Ok(Environment::map(texture, Vec3::ONE))
+    Ok(strahl::io::load_environment(spec, Vec3::ONE)?)
 }
 
 /// The OBJ file next to the ray tree's JSON file.

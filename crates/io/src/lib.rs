@@ -30,7 +30,7 @@ pub use gltf::{GltfReport, load_gltf, load_gltf_with_report};
 #[doc(inline)]
 pub use obj::{DEFAULT_MATERIAL, OBJ_RESOLUTION, load_obj};
 #[doc(inline)]
-pub use texture::{decode_texture, load_texture};
+pub use texture::{decode_texture, load_environment, load_texture};
 #[doc(inline)]
 pub use toml_scene::{load_toml, parse_toml, write_toml};
 

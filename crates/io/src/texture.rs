@@ -61,6 +61,62 @@ pub fn load_texture(path: impl AsRef<Path>, srgb: bool) -> Result<Texture, LoadE
     decode(&bytes, path, None, srgb)
 }
 
+/// An equirectangular environment image (the conventions of
+/// [`strahl_scene::environment`]) from an EXR file (linear radiance) or a PNG or JPEG file
+/// (sRGB-decoded), times `scale`.
+///
+/// # Errors
+/// [`LoadError::Io`] naming the file if it cannot be read, [`LoadError::Syntax`] if it is not
+/// a valid image, [`LoadError::Unsupported`] for an EXR layout strahl does not read,
+/// [`LoadError::Limits`] beyond [`strahl_scene::MAX_TEXELS`] texels, [`LoadError::Scene`] for
+/// a negative or non-finite texel or scale.
+pub fn load_environment(
+    path: impl AsRef<Path>,
+    scale: glam::Vec3,
+) -> Result<strahl_scene::Environment, LoadError> {
+    let path = path.as_ref();
+    let exr = path
+        .extension()
+        .and_then(|e| e.to_str())
+        .is_some_and(|e| e.eq_ignore_ascii_case("exr"));
+    let texture = if exr {
+        let image = crate::image::read_exr(path).map_err(|e| exr_error(path, e))?;
+        let texels = image.pixels().iter().map(|p| p.extend(1.0)).collect();
+        Texture::new(image.width(), image.height(), texels).map_err(|source| LoadError::Scene {
+            path: path.to_path_buf(),
+            source,
+        })?
+    } else {
+        load_texture(path, true)?
+    };
+    let env = strahl_scene::Environment::map(texture, scale);
+    env.validate().map_err(|source| LoadError::Scene {
+        path: path.to_path_buf(),
+        source,
+    })?;
+    Ok(env)
+}
+
+/// An EXR reading error as a load error of the same file.
+fn exr_error(path: &Path, e: crate::image::ImageError) -> LoadError {
+    use crate::image::ImageError as E;
+    let path = path.to_path_buf();
+    match e {
+        E::Io { source, .. } => LoadError::Io { path, source },
+        E::Limits { width, height, .. } => LoadError::Limits {
+            path,
+            what: "pixels".into(),
+            value: width.saturating_mul(height),
+            limit: strahl_scene::MAX_PIXELS as u64,
+        },
+        E::Unsupported { what, .. } => LoadError::Unsupported { path, what },
+        other => LoadError::Syntax {
+            path,
+            message: other.to_string(),
+        },
+    }
+}
+
 /// Decodes PNG or JPEG `bytes` as a texture, like [`load_texture`]; `what` names the image in
 /// errors (its file, or e.g. `scene.glb: image 3`) and is the error's [`LoadError::path`].
 ///

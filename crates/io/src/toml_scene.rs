@@ -22,12 +22,15 @@
 use std::path::{Path, PathBuf};
 
 use glam::{Affine3A, Quat, Vec3};
-use strahl_scene::{Camera, Light, MAX_PIXELS, MAX_RESOLUTION, Material, ObjectDesc, Scene};
+use strahl_scene::{
+    Camera, Environment, Light, MAX_PIXELS, MAX_RESOLUTION, Material, ObjectDesc, Scene,
+};
 use toml::{Table, Value};
 
 use crate::LoadError;
 use crate::error::read_file;
 use crate::obj::with_context;
+use crate::texture::load_environment;
 
 mod maps;
 mod table;
@@ -38,7 +41,15 @@ use table::{Tbl, describe};
 pub use write::write_toml;
 
 /// The keys of each table (unknown keys are rejected).
-const TOP_KEYS: &[&str] = &["camera", "material", "object", "light", "render"];
+const TOP_KEYS: &[&str] = &[
+    "camera",
+    "material",
+    "object",
+    "light",
+    "render",
+    "environment",
+];
+const ENVIRONMENT_KEYS: &[&str] = &["radiance", "image", "scale"];
 const CAMERA_KEYS: &[&str] = &[
     "position",
     "look_at",
@@ -183,10 +194,33 @@ pub fn parse_toml(text: &str, path: impl AsRef<Path>) -> Result<Scene, LoadError
             builder = builder.ambient(v);
         }
     }
+    if let Some(t) = top.table("environment")? {
+        builder = builder.environment(environment(&Tbl::new(path, "environment", t), base)?);
+    }
     builder.build().map_err(|source| LoadError::Scene {
         path: path.to_path_buf(),
         source,
     })
+}
+
+/// The `[environment]` table: a uniform `radiance`, or an `image` (relative to the scene
+/// file) times `scale`.
+fn environment(t: &Tbl<'_>, base: &Path) -> Result<Environment, LoadError> {
+    t.check_keys(ENVIRONMENT_KEYS)?;
+    let inf = f32::INFINITY;
+    let radiance = t.rgb("radiance", inf, false)?;
+    let scale = t.rgb("scale", inf, false)?;
+    match (radiance, t.string("image")?) {
+        (Some(_), Some(_)) => Err(t.err("image", "give either `radiance` or `image`, not both")),
+        (Some(r), None) => {
+            if scale.is_some() {
+                return Err(t.err("scale", "`scale` goes with `image`"));
+            }
+            Ok(Environment::uniform(r))
+        }
+        (None, Some(file)) => load_environment(base.join(file), scale.unwrap_or(Vec3::ONE)),
+        (None, None) => Err(t.err("radiance", "missing: give `radiance` or `image`")),
+    }
 }
 
 /// The tables of the array of tables `key` (`[[object]]`, `[[light]]`); none if absent.

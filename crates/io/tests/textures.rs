@@ -378,3 +378,47 @@ fn toml_mesh_with_seams_splits_vertices() {
     );
     let _ = Vec4::ZERO;
 }
+
+/// `[environment]`: a uniform radiance, an EXR image (linear) with a scale, and the errors.
+#[test]
+fn toml_environment_uniform_and_image() {
+    let d = dir("environment");
+    write_obj(&d);
+    let scene = |env: &str| {
+        let text = format!(
+            "{CAMERA}\n[material.m]\ndiffuse = [0.5, 0.5, 0.5]\n\n[[object]]\nname = \"q\"\nmesh = \"quad.obj\"\nmaterial = \"m\"\n\n[environment]\n{env}\n"
+        );
+        parse_toml(&text, d.join("scene.toml"))
+    };
+    let uniform = scene("radiance = [0.5, 1.0, 2.0]").unwrap();
+    let e = uniform.environment().expect("an environment");
+    assert!(e.texture().is_none());
+    assert_eq!(e.radiance(Vec3::Y), Vec3::new(0.5, 1.0, 2.0));
+    // A 4 × 2 EXR: every texel read back exactly, times the scale.
+    let mut image = strahl_scene::Image::new(4, 2);
+    for (k, p) in image.pixels_mut().iter_mut().enumerate() {
+        *p = Vec3::new(k as f32, 0.25, 8.0 - k as f32);
+    }
+    strahl_io::image::write_exr(d.join("sky.exr"), &image).unwrap();
+    let mapped = scene("image = \"sky.exr\"\nscale = [2.0, 2.0, 2.0]").unwrap();
+    let e = mapped.environment().unwrap();
+    let t = e.texture().expect("an image");
+    assert_eq!(t.resolution(), [4, 2]);
+    for (k, p) in image.pixels().iter().enumerate() {
+        let texel = t.texel(0, (k % 4) as i64, (k / 4) as i64);
+        assert_eq!(texel, p.extend(1.0));
+    }
+    assert_eq!(e.scale(), Vec3::splat(2.0));
+    // Errors: both, neither, a missing file named, scale without an image.
+    let both = scene("radiance = [1.0, 1.0, 1.0]\nimage = \"sky.exr\"").unwrap_err();
+    assert!(both.to_string().contains("either"), "{both}");
+    let neither = scene("").unwrap_err();
+    assert!(neither.to_string().contains("radiance"), "{neither}");
+    let missing = scene("image = \"nowhere.exr\"").unwrap_err();
+    assert!(
+        matches!(missing, LoadError::Io { .. }) && missing.to_string().contains("nowhere.exr"),
+        "{missing}"
+    );
+    let stray = scene("radiance = [1.0, 1.0, 1.0]\nscale = [1.0, 1.0, 1.0]").unwrap_err();
+    assert!(stray.to_string().contains("scale"), "{stray}");
+}
