@@ -183,3 +183,95 @@ fn phong_raster_and_whitted_agree_on_a_textured_quad() {
         "{compared} pixels, worst {worst}"
     );
 }
+
+/// Alpha cut-outs: a quad whose texture is transparent (alpha 0) on its left half and opaque
+/// on its right, cut at 0.5. Camera rays see through the transparent half to an emitter
+/// behind it (Whitted and the Phong raster, which discards the fragments), and shadow rays
+/// pass through it: a floor under the quad is lit only below the transparent half.
+#[test]
+fn alpha_cutouts_let_rays_and_shadow_rays_through() {
+    let half = |alpha_left: f32| {
+        Texture::new(2, 1, vec![Vec4::new(1.0, 1.0, 1.0, alpha_left), Vec4::ONE])
+            .unwrap()
+            .with_filter(Filter::Nearest)
+    };
+    // The quad in z = 0 facing −z, u = 0 at x = 1 (the image's left), as `quad_scene`.
+    let quad = |y: f32| {
+        Mesh::new(
+            vec![Vec3::new(1.0, y + 1.0, 0.0), Vec3::new(0.0, y + 1.0, 0.0), Vec3::new(0.0, y, 0.0), Vec3::new(1.0, y, 0.0)],
+            vec![[0, 2, 1], [0, 3, 2]],
+        )
+        .with_uvs(vec![Vec2::ZERO, Vec2::X, Vec2::ONE, Vec2::Y])
+    };
+    let mut b = Scene::builder().camera(Camera::new(Vec3::new(0.5, 0.5, -2.0), Vec3::new(0.5, 0.5, 0.0), Vec3::Y, 30.0, 64, 64));
+    let t = b.add_texture("half", half(0.0));
+    let back = Mesh::new(
+        vec![Vec3::new(3.0, 3.0, 1.0), Vec3::new(-2.0, 3.0, 1.0), Vec3::new(-2.0, -2.0, 1.0), Vec3::new(3.0, -2.0, 1.0)],
+        vec![[0, 2, 1], [0, 3, 2]],
+    );
+    let scene = b
+        .material("cut", Material::default().with_cutout(1.0, Some(t), 0.5))
+        .material("lamp", Material::emissive(Vec3::ONE))
+        .object(ObjectDesc::mesh("quad", quad(0.0), "cut"))
+        .object(ObjectDesc::mesh("back", back, "lamp"))
+        .build()
+        .unwrap();
+    assert!(scene.features().cutouts);
+    let traced = render(&scene);
+    let raster = Pipeline { shading: Shading::Phong, ..Pipeline::default() }.render(&scene).unwrap().image;
+    let mut seen = [0; 2];
+    for y in 0..64 {
+        for x in 0..64 {
+            let Some(uv) = uv_of_pixel(scene.camera(), x, y) else { continue };
+            if (uv.x - 0.5).abs() < 0.02 {
+                continue;
+            }
+            let expected = if uv.x < 0.5 { Vec3::ONE } else { Vec3::ZERO };
+            assert_eq!(traced.get(x, y), expected, "Whitted, pixel ({x}, {y}), uv {uv}");
+            assert_eq!(raster.get(x, y), expected, "raster, pixel ({x}, {y}), uv {uv}");
+            seen[usize::from(uv.x < 0.5)] += 1;
+        }
+    }
+    assert!(seen[0] > 500 && seen[1] > 500, "{seen:?}");
+
+    // Shadows: the quad, now horizontal at y = 1 over a floor at y = 0, a light above it.
+    let flat = |y: f32| {
+        Mesh::new(
+            vec![Vec3::new(1.0, y, 2.0), Vec3::new(-1.0, y, 2.0), Vec3::new(-1.0, y, 0.0), Vec3::new(1.0, y, 0.0)],
+            vec![[0, 1, 2], [0, 2, 3]],
+        )
+        .with_uvs(vec![Vec2::ZERO, Vec2::X, Vec2::ONE, Vec2::Y])
+    };
+    let mut b = Scene::builder().camera(Camera::new(Vec3::new(0.0, 0.5, -3.0), Vec3::new(0.0, 0.0, 1.0), Vec3::Y, 20.0, 64, 64));
+    let t = b.add_texture("half", half(0.0));
+    let scene = b
+        .material("cut", Material::diffuse(Vec3::splat(0.5)).with_cutout(1.0, Some(t), 0.5))
+        .material("floor", Material::diffuse(Vec3::splat(0.5)))
+        .object(ObjectDesc::mesh("roof", flat(1.0), "cut"))
+        .object(ObjectDesc::mesh("floor", flat(0.0), "floor"))
+        .light(Light::point(Vec3::new(0.0, 3.0, 1.0), Vec3::splat(10.0)))
+        .build()
+        .unwrap();
+    let image = render(&scene);
+    let (mut lit, mut dark) = (0, 0);
+    for y in 0..64 {
+        for x in 0..64 {
+            let ray = scene.camera().ray(Vec2::new(x as f32 + 0.5, y as f32 + 0.5), Vec2::splat(0.5), 0.0);
+            let t = -ray.origin.y / ray.direction.y;
+            let p = ray.origin + t * ray.direction;
+            if !(t > 0.0 && p.x.abs() < 1.0 && p.z > 0.0 && p.z < 2.0) {
+                continue;
+            }
+            // The light at (0, 3, 1) casts the roof's u = ½ edge (x = 0) onto x = 0.
+            let v = image.get(x, y).x;
+            if p.x > 0.05 {
+                assert!(v > 0.05, "pixel ({x}, {y}) at x = {}: {v}, should be lit through the cut half", p.x);
+                lit += 1;
+            } else if p.x < -0.05 {
+                assert_eq!(v, 0.0, "pixel ({x}, {y}) at x = {}: should be in the opaque half's shadow", p.x);
+                dark += 1;
+            }
+        }
+    }
+    assert!(lit > 100 && dark > 100, "{lit} lit, {dark} dark");
+}

@@ -56,7 +56,10 @@ pub const DEFAULT_MATERIAL: (&str, Material) = (
             diffuse: None,
             specular: None,
             emission: None,
+            alpha: None,
         },
+        opacity: 1.0,
+        alpha_cutoff: 0.0,
     },
 );
 
@@ -208,6 +211,7 @@ impl Textures {
             diffuse: load(&files.diffuse)?,
             specular: load(&files.specular)?,
             emission: load(&files.emission)?,
+            alpha: None,
         })
     }
 }

@@ -437,6 +437,8 @@ fn material(t: &Tbl<'_>) -> Result<Material, LoadError> {
             .rgb("emission", inf, false)?
             .unwrap_or(textured("emission", d.emission, 1.0)),
         maps: d.maps,
+        opacity: d.opacity,
+        alpha_cutoff: d.alpha_cutoff,
     })
 }
 

@@ -122,6 +122,7 @@ fn band(
     let w = (rect.x1 - rect.x0) as usize;
     let n = w * (rect.y1 - rect.y0) as usize;
     let k = samples.map_or(1, |p| p.samples_per_pixel() as usize);
+    let shader_discards = shader.discards();
     let mut offsets = Vec::new();
     if let Some(pattern) = samples {
         offsets.resize(n * k, Vec2::ZERO);
@@ -152,8 +153,23 @@ fn band(
             let batch = &batches[t.batch as usize];
             let id = batch.primitive(t.face as usize);
             let stats = &mut out.stats;
+            let cutout = shader_discards;
             let emit = |f: Fragment| {
                 let i = index(f.x, f.y);
+                // The alpha test, before the depth test: a cut-out point is not there.
+                if cutout
+                    && shader.discard(&ShadeInput {
+                        batch,
+                        face: t.face,
+                        x: f.x,
+                        y: f.y,
+                        depth: f.depth,
+                        attrs: &f.attrs,
+                        face_constant: Vec3::ZERO,
+                    })
+                {
+                    return;
+                }
                 // The depth test `z < stored` (false for NaN).
                 if f.depth < depth[i] {
                     depth[i] = f.depth;

@@ -268,6 +268,42 @@ impl Shader for SceneShader<'_> {
         }
     }
 
+    fn discards(&self) -> bool {
+        self.scene.has_cutouts()
+    }
+
+    /// The alpha test of a cut-out material, at the texture coordinates of the fragment: from
+    /// its world position (Phong), its interpolated coordinates (Gouraud on a mesh), or, for
+    /// flat shading and Gouraud on a sphere (which carry no per-pixel coordinates), never.
+    fn discard(&self, f: &ShadeInput<'_>) -> bool {
+        let o = &self.scene.objects()[f.batch.object];
+        if !self.scene.material(o.material).is_cut_out() {
+            return false;
+        }
+        let a = f.attrs;
+        let attrs = match (self.shading, &o.shape) {
+            (Shading::Phong, Shape::Mesh(m)) => {
+                let face = f.face as usize;
+                let p = Vec3::from_slice(&a[..3]);
+                let t = m.triangle(face);
+                let c = t.cross();
+                let area = |u: Vec3, v: Vec3| (u - p).cross(v - p).dot(c);
+                let b = Vec2::new(area(t.v2, t.v0), area(t.v0, t.v1)) / c.length_squared();
+                o.attributes(face, b)
+            }
+            (Shading::Phong, Shape::Sphere(s)) => {
+                let p = Vec3::from_slice(&a[..3]);
+                o.attributes(0, Sphere::uv((p - s.center) / s.radius))
+            }
+            (Shading::Gouraud, Shape::Mesh(_)) => Attributes {
+                uv: Some(Vec2::new(a[6], a[7])),
+                ..Attributes::default()
+            },
+            _ => return false,
+        };
+        self.scene.is_cut(o.material, &attrs)
+    }
+
     fn fragment(&self, f: &ShadeInput<'_>) -> Vec3 {
         let a = f.attrs;
         match self.shading {

@@ -40,6 +40,20 @@ pub trait Shader: Sync {
         Vec3::ZERO
     }
 
+    /// Whether [`Shader::discard`] may discard anything; when false (the default) the
+    /// pipeline skips the alpha test.
+    fn discards(&self) -> bool {
+        false
+    }
+
+    /// Whether the fragment is discarded before the depth test (an alpha test: a cut-out
+    /// surface writes neither depth nor colour there), asked only if [`Shader::discards`].
+    /// `face_constant` is not set yet (zero). The default keeps every fragment.
+    fn discard(&self, fragment: &ShadeInput<'_>) -> bool {
+        let _ = fragment;
+        false
+    }
+
     /// The colour (linear radiance) of a fragment that passed the depth test.
     fn fragment(&self, fragment: &ShadeInput<'_>) -> Vec3;
 }

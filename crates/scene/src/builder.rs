@@ -198,8 +198,10 @@ impl SceneBuilder {
             dropped_triangles: dropped,
             repaired_normals: repaired,
             textured: false,
+            cutouts: false,
         };
         scene.textured = scene.find_textured();
+        scene.cutouts = scene.find_cutouts();
         Ok(scene)
     }
 }

@@ -23,6 +23,11 @@
 //! (linear values above 1, e.g. from an HDR image) from making the surface reflect more than it
 //! receives. A textured material on a surface without texture coordinates takes each texture's
 //! mean ([`crate::Texture::average`]). [`crate::Scene::material_at`] evaluates all this.
+//!
+//! **Alpha cut-outs**: a material with `alpha_cutoff > 0` is cut out where its coverage
+//! `α · T_α(uv) · c_α` (its opacity, the alpha of its alpha map, of the vertex colour) is below
+//! the cutoff; rays and shadow rays pass through such points as if nothing were there
+//! ([`crate::Scene::is_cut`]).
 
 use std::f32::consts::PI;
 
@@ -64,6 +69,12 @@ pub struct Material {
     /// Textures that multiply `diffuse`, `specular` and `emission` (see the [module
     /// docs](self)).
     pub maps: Maps,
+    /// The coverage factor α ∈ [0, 1] of an alpha cut-out (1: opaque).
+    pub opacity: f32,
+    /// Where the coverage `α · T_α(uv) · c_α` is below this, the surface is cut out: rays and
+    /// shadow rays pass through it (glTF `alphaMode: MASK` with its `alphaCutoff`). 0, the
+    /// default, never cuts.
+    pub alpha_cutoff: f32,
 }
 
 /// A texture of a scene: an index into [`crate::Scene::textures`], as returned by
@@ -81,6 +92,9 @@ pub struct Maps {
     pub specular: Option<TextureId>,
     /// Multiplies the emitted radiance L_e (glTF `emissiveTexture`, MTL `map_Ke`).
     pub emission: Option<TextureId>,
+    /// Its alpha channel multiplies the coverage of an alpha cut-out
+    /// ([`Material::alpha_cutoff`]; glTF's `baseColorTexture` alpha).
+    pub alpha: Option<TextureId>,
 }
 
 impl Maps {
@@ -93,7 +107,7 @@ impl Maps {
 
     /// The textures that are set.
     pub fn iter(&self) -> impl Iterator<Item = TextureId> {
-        [self.diffuse, self.specular, self.emission]
+        [self.diffuse, self.specular, self.emission, self.alpha]
             .into_iter()
             .flatten()
     }
@@ -112,6 +126,8 @@ impl Default for Material {
             gloss: 0.0,
             emission: Vec3::ZERO,
             maps: Maps::default(),
+            opacity: 1.0,
+            alpha_cutoff: 0.0,
         }
     }
 }
@@ -194,6 +210,23 @@ impl Material {
         self
     }
 
+    /// The same material cut out where its coverage, `opacity` times the alpha of `texture`
+    /// (if any) and of the vertex colour, is below `cutoff`.
+    #[must_use]
+    pub fn with_cutout(mut self, opacity: f32, texture: Option<TextureId>, cutoff: f32) -> Self {
+        self.opacity = opacity;
+        self.maps.alpha = texture;
+        self.alpha_cutoff = cutoff;
+        self
+    }
+
+    /// Whether it is an alpha cut-out somewhere (rays must test its coverage).
+    #[inline]
+    #[must_use]
+    pub fn is_cut_out(&self) -> bool {
+        self.alpha_cutoff > 0.0
+    }
+
     /// Whether it emits light (an area light when on a surface).
     #[inline]
     #[must_use]
@@ -257,6 +290,15 @@ impl Material {
             f32::INFINITY,
             false,
             "[0, ∞)",
+        )?;
+        range(|| what("opacity"), self.opacity, 0.0, 1.0, false, "[0, 1]")?;
+        range(
+            || what("alpha_cutoff"),
+            self.alpha_cutoff,
+            0.0,
+            1.0,
+            false,
+            "[0, 1]",
         )?;
         range(
             || what("gloss"),

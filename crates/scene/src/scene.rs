@@ -33,6 +33,8 @@ pub struct Features {
     pub textures: bool,
     /// Some mesh has shading normals.
     pub shading_normals: bool,
+    /// Some material is an alpha cut-out ([`Scene::is_cut`]).
+    pub cutouts: bool,
 }
 
 /// A validated scene. Build one with [`Scene::builder`], load one with `strahl-io`, or take
@@ -70,6 +72,8 @@ pub struct Scene {
     pub(crate) dropped_triangles: usize,
     /// [`Scene::is_textured`], found once.
     pub(crate) textured: bool,
+    /// [`Scene::has_cutouts`], found once.
+    pub(crate) cutouts: bool,
     pub(crate) repaired_normals: usize,
 }
 
@@ -211,6 +215,26 @@ impl Scene {
             maps: Maps::default(),
             ..m
         }
+    }
+
+    /// Whether a surface of material `index` with the attributes `at` is cut out (its
+    /// coverage below the material's `alpha_cutoff`, see the [material
+    /// docs](crate::material)): rays pass through it.
+    ///
+    /// # Panics
+    /// If `index` is not a material of this scene.
+    #[must_use]
+    pub fn is_cut(&self, index: usize, at: &Attributes) -> bool {
+        let m = &self.materials[index].1;
+        if !m.is_cut_out() {
+            return false;
+        }
+        let texture = m.maps.alpha.map_or(1.0, |id| {
+            let t = self.texture(id);
+            at.uv.map_or_else(|| t.average(), |uv| t.lookup(uv)).w
+        });
+        let colour = at.color.map_or(1.0, |c| c.w);
+        m.opacity * texture * colour < m.alpha_cutoff
     }
 
     /// The material of index `index`.
@@ -448,6 +472,7 @@ impl Scene {
             motion: moving,
             textures: self.textured,
             shading_normals: self.meshes().any(Mesh::has_normals),
+            cutouts: self.cutouts,
         }
     }
 
@@ -457,6 +482,20 @@ impl Scene {
     #[must_use]
     pub fn is_textured(&self) -> bool {
         self.textured
+    }
+
+    /// Whether some object's material is an alpha cut-out ([`Features::cutouts`]; O(1)).
+    #[inline]
+    #[must_use]
+    pub fn has_cutouts(&self) -> bool {
+        self.cutouts
+    }
+
+    /// Whether some object's material is an alpha cut-out, from scratch.
+    pub(crate) fn find_cutouts(&self) -> bool {
+        self.objects
+            .iter()
+            .any(|o| self.materials[o.material].1.is_cut_out())
     }
 
     /// Whether some material has a texture or some mesh vertex colours, from scratch.

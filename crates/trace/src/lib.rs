@@ -30,6 +30,7 @@
 
 pub mod ambient;
 pub mod distributed;
+mod cutout;
 mod light;
 pub mod optics;
 mod recursion;

@@ -2,7 +2,9 @@
 //! by [`Whitted`] (whose docs give the formula) and, for the distributed tracer, a sampler.
 
 use glam::Vec3;
-use strahl_geometry::{Frame, Ray, SurfacePoint};
+use strahl_geometry::{Frame, Intersect, Ray, SurfacePoint};
+
+use crate::cutout::Cutouts;
 use strahl_sampling::warp::square_to_phong_lobe;
 use strahl_scene::PointSource;
 
@@ -58,7 +60,14 @@ impl Whitted {
             });
             t.nodes.len() - 1
         });
-        let Some(hit) = view.geometry.intersect(ray) else {
+        // With alpha cut-outs every query skips the cut points.
+        let masked = Cutouts(view);
+        let geometry: &dyn Intersect = if view.cutouts {
+            &masked
+        } else {
+            view.geometry
+        };
+        let Some(hit) = geometry.intersect(ray) else {
             cx.stats.stops.no_hit += 1;
             let background = view.scene.escaped(ray.direction);
             self.finish(cx, node, None, None, background, weight, Stop::NoHit);
@@ -136,7 +145,7 @@ impl Whitted {
                 }
                 .with_time(ray.time);
                 cx.stats.rays.shadow += 1;
-                let blocked = view.geometry.occluded(&shadow);
+                let blocked = geometry.occluded(&shadow);
                 let brdf = material.diffuse_brdf() + material.phong_brdf(reflect(-l, n).dot(-d));
                 let contribution = if blocked {
                     Vec3::ZERO
@@ -176,7 +185,7 @@ impl Whitted {
                         time: ray.time,
                         depth,
                     };
-                    radiance += env.direct(view.geometry, &shading, dist, cx.stats);
+                    radiance += env.direct(geometry, &shading, dist, cx.stats);
                 }
                 if !view.area.is_empty() {
                     let shading = Shading {
@@ -192,7 +201,7 @@ impl Whitted {
                     radiance += light::direct(
                         &view.area,
                         settings.direct,
-                        view.geometry,
+                        geometry,
                         &shading,
                         dist,
                         cx.stats,

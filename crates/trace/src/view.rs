@@ -35,6 +35,8 @@ pub(crate) struct View<'a> {
     smooth: bool,
     /// The scene's environment.
     pub(crate) environment: Option<&'a Environment>,
+    /// Whether some material is an alpha cut-out (queries then skip its cut points).
+    pub(crate) cutouts: bool,
     /// Per material, whether a texture of it is mip-mapped (needs a footprint).
     mip: Vec<bool>,
     /// The angle a pixel subtends at the centre of the image, divided by √spp (the ray cone's
@@ -94,6 +96,7 @@ impl<'a> View<'a> {
             textured: features.textures,
             smooth: features.shading_normals,
             environment: scene.environment(),
+            cutouts: features.cutouts,
             mip: scene
                 .materials()
                 .iter()
@@ -188,6 +191,18 @@ impl<'a> View<'a> {
             *self.scene.material(object.material)
         };
         (material, normal, lit)
+    }
+
+    /// Whether `hit` (on the geometry at the ray's time) lies where its surface is cut out.
+    pub(crate) fn is_cut(&self, hit: &Hit) -> bool {
+        let p = hit.primitive;
+        let o = self.owner[p as usize] as usize;
+        let object = &self.scene.objects()[o];
+        if !self.scene.material(object.material).is_cut_out() {
+            return false;
+        }
+        let face = (p - self.first[o]) as usize;
+        self.scene.is_cut(object.material, &object.attributes(face, hit.uv))
     }
 
     /// The name of the object of primitive `p`.

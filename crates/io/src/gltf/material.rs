@@ -114,10 +114,9 @@ impl Pbr {
             m.transmission()
                 .is_some_and(|t| t.transmission_texture().is_some()),
         );
-        if m.alpha_mode() != gltf::material::AlphaMode::Opaque {
+        if m.alpha_mode() == gltf::material::AlphaMode::Blend {
             notes.push(format!(
-                "{table}: alphaMode {:?} (surfaces are opaque)",
-                m.alpha_mode()
+                "{table}: alphaMode Blend (surfaces are opaque; MASK cut-outs are read)"
             ));
         }
         Ok((out, notes))
@@ -144,6 +143,8 @@ impl Pbr {
             gloss,
             emission: self.emissive * self.emissive_strength,
             maps: Maps::default(),
+            opacity: 1.0,
+            alpha_cutoff: 0.0,
         }
     }
 }

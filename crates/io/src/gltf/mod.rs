@@ -53,10 +53,13 @@
 //! The factors (1 − F₀) follow the glTF specification's `fresnel_mix` at normal incidence: the
 //! light a dielectric does not reflect specularly is shared between its diffuse and its
 //! transmitted layer. kₛ (direct light) and k_r (traced reflection) are two parts of the one
-//! specular lobe, as in Whitted's model. Not read: the alpha channel and `alphaMode`
-//! (surfaces are opaque; non-opaque modes, `MASK` among them, are listed in
-//! [`GltfReport::ignored`]), `doubleSided`, skins, morph targets and animations (the base
-//! positions are used).
+//! specular lobe, as in Whitted's model.
+//!
+//! `alphaMode: MASK` is an alpha cut-out ([`Material::with_cutout`](strahl_scene::Material::with_cutout)):
+//! the coverage `baseColorFactor.a × baseColorTexture.a × COLOR_0.a` against `alphaCutoff`
+//! (default 0.5); rays pass through where it is below. `BLEND` is drawn opaque and listed in
+//! [`GltfReport::ignored`]. Not read: `doubleSided` (every surface is two-sided), skins, morph
+//! targets and animations (the base positions are used).
 //!
 //! # Textures
 //!
@@ -139,7 +142,7 @@ pub struct GltfReport {
     /// transform, spot and directional lights, orthographic and further cameras.
     pub skipped: Vec<String>,
     /// Properties loaded without some of their data: normal, occlusion and transmission
-    /// textures, what the metallic-roughness texture varies, non-opaque alpha modes, skins
+    /// textures, what the metallic-roughness texture varies, `alphaMode: BLEND`, skins
     /// and morph targets.
     pub ignored: Vec<String>,
     /// What strahl added or decided that the file does not say, e.g. the uniform white
@@ -186,10 +189,33 @@ pub fn load_gltf_with_report(path: impl AsRef<Path>) -> Result<(Scene, GltfRepor
             &mut pbr,
             &mut report.ignored,
         )?;
-        let m = Material {
+        let mut m = Material {
             maps,
             ..pbr.to_material()
         };
+        if material.alpha_mode() == gltf::material::AlphaMode::Mask {
+            // Coverage: baseColorFactor's alpha × the base colour texture's × COLOR_0's.
+            let opacity = material.pbr_metallic_roughness().base_color_factor()[3];
+            let cutoff = material.alpha_cutoff().unwrap_or(0.5);
+            if !(opacity.is_finite() && (0.0..=1.0).contains(&opacity)) {
+                return Err(LoadError::Invalid {
+                    path: path.to_path_buf(),
+                    table,
+                    key: "baseColorFactor".into(),
+                    message: format!("alpha {opacity} is outside [0, 1]"),
+                });
+            }
+            if !(cutoff.is_finite() && (0.0..=1.0).contains(&cutoff)) {
+                return Err(LoadError::Invalid {
+                    path: path.to_path_buf(),
+                    table,
+                    key: "alphaCutoff".into(),
+                    message: format!("{cutoff} is outside [0, 1]"),
+                });
+            }
+            // A cutoff of 0 cuts nothing, as in strahl.
+            m = m.with_cutout(opacity, maps.diffuse, cutoff);
+        }
         materials.push(m);
         builder = builder.material(name.clone(), m);
     }

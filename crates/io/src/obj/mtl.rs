@@ -210,6 +210,8 @@ pub(super) fn material(
         gloss: 0.0,
         emission,
         maps: Maps::default(),
+        opacity: 1.0,
+        alpha_cutoff: 0.0,
     })
 }
 
