@@ -198,15 +198,32 @@ fn alpha_cutouts_let_rays_and_shadow_rays_through() {
     // The quad in z = 0 facing −z, u = 0 at x = 1 (the image's left), as `quad_scene`.
     let quad = |y: f32| {
         Mesh::new(
-            vec![Vec3::new(1.0, y + 1.0, 0.0), Vec3::new(0.0, y + 1.0, 0.0), Vec3::new(0.0, y, 0.0), Vec3::new(1.0, y, 0.0)],
+            vec![
+                Vec3::new(1.0, y + 1.0, 0.0),
+                Vec3::new(0.0, y + 1.0, 0.0),
+                Vec3::new(0.0, y, 0.0),
+                Vec3::new(1.0, y, 0.0),
+            ],
             vec![[0, 2, 1], [0, 3, 2]],
         )
         .with_uvs(vec![Vec2::ZERO, Vec2::X, Vec2::ONE, Vec2::Y])
     };
-    let mut b = Scene::builder().camera(Camera::new(Vec3::new(0.5, 0.5, -2.0), Vec3::new(0.5, 0.5, 0.0), Vec3::Y, 30.0, 64, 64));
+    let mut b = Scene::builder().camera(Camera::new(
+        Vec3::new(0.5, 0.5, -2.0),
+        Vec3::new(0.5, 0.5, 0.0),
+        Vec3::Y,
+        30.0,
+        64,
+        64,
+    ));
     let t = b.add_texture("half", half(0.0));
     let back = Mesh::new(
-        vec![Vec3::new(3.0, 3.0, 1.0), Vec3::new(-2.0, 3.0, 1.0), Vec3::new(-2.0, -2.0, 1.0), Vec3::new(3.0, -2.0, 1.0)],
+        vec![
+            Vec3::new(3.0, 3.0, 1.0),
+            Vec3::new(-2.0, 3.0, 1.0),
+            Vec3::new(-2.0, -2.0, 1.0),
+            Vec3::new(3.0, -2.0, 1.0),
+        ],
         vec![[0, 2, 1], [0, 3, 2]],
     );
     let scene = b
@@ -218,17 +235,33 @@ fn alpha_cutouts_let_rays_and_shadow_rays_through() {
         .unwrap();
     assert!(scene.features().cutouts);
     let traced = render(&scene);
-    let raster = Pipeline { shading: Shading::Phong, ..Pipeline::default() }.render(&scene).unwrap().image;
+    let raster = Pipeline {
+        shading: Shading::Phong,
+        ..Pipeline::default()
+    }
+    .render(&scene)
+    .unwrap()
+    .image;
     let mut seen = [0; 2];
     for y in 0..64 {
         for x in 0..64 {
-            let Some(uv) = uv_of_pixel(scene.camera(), x, y) else { continue };
+            let Some(uv) = uv_of_pixel(scene.camera(), x, y) else {
+                continue;
+            };
             if (uv.x - 0.5).abs() < 0.02 {
                 continue;
             }
             let expected = if uv.x < 0.5 { Vec3::ONE } else { Vec3::ZERO };
-            assert_eq!(traced.get(x, y), expected, "Whitted, pixel ({x}, {y}), uv {uv}");
-            assert_eq!(raster.get(x, y), expected, "raster, pixel ({x}, {y}), uv {uv}");
+            assert_eq!(
+                traced.get(x, y),
+                expected,
+                "Whitted, pixel ({x}, {y}), uv {uv}"
+            );
+            assert_eq!(
+                raster.get(x, y),
+                expected,
+                "raster, pixel ({x}, {y}), uv {uv}"
+            );
             seen[usize::from(uv.x < 0.5)] += 1;
         }
     }
@@ -237,15 +270,30 @@ fn alpha_cutouts_let_rays_and_shadow_rays_through() {
     // Shadows: the quad, now horizontal at y = 1 over a floor at y = 0, a light above it.
     let flat = |y: f32| {
         Mesh::new(
-            vec![Vec3::new(1.0, y, 2.0), Vec3::new(-1.0, y, 2.0), Vec3::new(-1.0, y, 0.0), Vec3::new(1.0, y, 0.0)],
+            vec![
+                Vec3::new(1.0, y, 2.0),
+                Vec3::new(-1.0, y, 2.0),
+                Vec3::new(-1.0, y, 0.0),
+                Vec3::new(1.0, y, 0.0),
+            ],
             vec![[0, 1, 2], [0, 2, 3]],
         )
         .with_uvs(vec![Vec2::ZERO, Vec2::X, Vec2::ONE, Vec2::Y])
     };
-    let mut b = Scene::builder().camera(Camera::new(Vec3::new(0.0, 0.5, -3.0), Vec3::new(0.0, 0.0, 1.0), Vec3::Y, 20.0, 64, 64));
+    let mut b = Scene::builder().camera(Camera::new(
+        Vec3::new(0.0, 0.5, -3.0),
+        Vec3::new(0.0, 0.0, 1.0),
+        Vec3::Y,
+        20.0,
+        64,
+        64,
+    ));
     let t = b.add_texture("half", half(0.0));
     let scene = b
-        .material("cut", Material::diffuse(Vec3::splat(0.5)).with_cutout(1.0, Some(t), 0.5))
+        .material(
+            "cut",
+            Material::diffuse(Vec3::splat(0.5)).with_cutout(1.0, Some(t), 0.5),
+        )
         .material("floor", Material::diffuse(Vec3::splat(0.5)))
         .object(ObjectDesc::mesh("roof", flat(1.0), "cut"))
         .object(ObjectDesc::mesh("floor", flat(0.0), "floor"))
@@ -256,7 +304,11 @@ fn alpha_cutouts_let_rays_and_shadow_rays_through() {
     let (mut lit, mut dark) = (0, 0);
     for y in 0..64 {
         for x in 0..64 {
-            let ray = scene.camera().ray(Vec2::new(x as f32 + 0.5, y as f32 + 0.5), Vec2::splat(0.5), 0.0);
+            let ray = scene.camera().ray(
+                Vec2::new(x as f32 + 0.5, y as f32 + 0.5),
+                Vec2::splat(0.5),
+                0.0,
+            );
             let t = -ray.origin.y / ray.direction.y;
             let p = ray.origin + t * ray.direction;
             if !(t > 0.0 && p.x.abs() < 1.0 && p.z > 0.0 && p.z < 2.0) {
@@ -265,13 +317,118 @@ fn alpha_cutouts_let_rays_and_shadow_rays_through() {
             // The light at (0, 3, 1) casts the roof's u = ½ edge (x = 0) onto x = 0.
             let v = image.get(x, y).x;
             if p.x > 0.05 {
-                assert!(v > 0.05, "pixel ({x}, {y}) at x = {}: {v}, should be lit through the cut half", p.x);
+                assert!(
+                    v > 0.05,
+                    "pixel ({x}, {y}) at x = {}: {v}, should be lit through the cut half",
+                    p.x
+                );
                 lit += 1;
             } else if p.x < -0.05 {
-                assert_eq!(v, 0.0, "pixel ({x}, {y}) at x = {}: should be in the opaque half's shadow", p.x);
+                assert_eq!(
+                    v, 0.0,
+                    "pixel ({x}, {y}) at x = {}: should be in the opaque half's shadow",
+                    p.x
+                );
                 dark += 1;
             }
         }
     }
     assert!(lit > 100 && dark > 100, "{lit} lit, {dark} dark");
+}
+
+/// A normal map bends the shading normal in the tangent frame (t along +u, b "up" in the
+/// image, n the vertex normal), with tangents strahl makes from the uvs: on the head-on quad
+/// (u toward −x, v toward −y, n = −z) a constant map vector m gives the world normal
+/// `normalize(−mₓ, m_y, −m_z)`, and the radiance is the Lambertian closed form with it.
+#[test]
+fn normal_maps_bend_the_shading_normal_in_the_tangent_frame() {
+    let m = Vec3::new(0.3, -0.2, 0.9).normalize();
+    let texel = (m * 0.5 + Vec3::splat(0.5)).extend(1.0);
+    let light = Vec3::new(0.2, 0.9, -1.0);
+    let build = |map: bool| {
+        let mesh = Mesh::new(
+            vec![
+                Vec3::new(1.0, 1.0, 0.0),
+                Vec3::new(0.0, 1.0, 0.0),
+                Vec3::ZERO,
+                Vec3::new(1.0, 0.0, 0.0),
+            ],
+            vec![[0, 2, 1], [0, 3, 2]],
+        )
+        .with_uvs(vec![Vec2::ZERO, Vec2::X, Vec2::ONE, Vec2::Y])
+        .with_normals(vec![Vec3::NEG_Z; 4]);
+        let mut b = Scene::builder().camera(Camera::new(
+            Vec3::new(0.5, 0.5, -2.0),
+            Vec3::new(0.5, 0.5, 0.0),
+            Vec3::Y,
+            30.0,
+            64,
+            64,
+        ));
+        let t = b.add_texture(
+            "bumps",
+            Texture::new(1, 1, vec![texel])
+                .unwrap()
+                .with_filter(Filter::Nearest),
+        );
+        let mut material = Material::diffuse(Vec3::splat(0.5));
+        if map {
+            material = material.with_normal_map(t, 1.0);
+        }
+        b.material("m", material)
+            .object(ObjectDesc::mesh("quad", mesh, "m"))
+            .light(Light::point(light, Vec3::splat(2.0)))
+            .build()
+            .unwrap()
+    };
+    let scene = build(true);
+    let image = render(&scene);
+    // m is stored as f32 texels 0.5 + 0.5 m, decoded as 2 T − 1: m again up to rounding.
+    let world = Vec3::new(-m.x, m.y, -m.z).normalize().as_dvec3();
+    let mut worst = 0.0f64;
+    for y in 0..64 {
+        for x in 0..64 {
+            let Some(uv) = uv_of_pixel(scene.camera(), x, y) else {
+                continue;
+            };
+            let p = strahl::glam::DVec3::new(1.0 - uv.x, 1.0 - uv.y, 0.0);
+            let to = light.as_dvec3() - p;
+            let r2 = to.length_squared();
+            let cos = world.dot(to / r2.sqrt()).max(0.0);
+            let expected = 0.5 / std::f64::consts::PI * 2.0 * cos / r2;
+            let got = f64::from(image.get(x, y).x);
+            worst = worst.max((got - expected).abs() / expected);
+        }
+    }
+    eprintln!("normal map: worst relative difference from the closed form {worst:.2e}");
+    // f32 shading (a few ulps in the normal, the point and the light direction).
+    assert!(worst < 1e-4, "{worst}");
+    // A flat map (0.5, 0.5, 1) is the vertex normal: the same image as without a map.
+    let flat = Texture::new(1, 1, vec![Vec4::new(0.5, 0.5, 1.0, 1.0)]).unwrap();
+    let mut b = build(false).to_builder();
+    let id = b.add_texture("flat", flat);
+    let with_flat = b
+        .material(
+            "flat",
+            Material::diffuse(Vec3::splat(0.5)).with_normal_map(id, 1.0),
+        )
+        .retain_objects(|_| false)
+        .object(ObjectDesc::mesh(
+            "quad",
+            match &build(false).objects()[0].shape {
+                strahl::scene::Shape::Mesh(m) => m.clone(),
+                _ => unreachable!(),
+            },
+            "flat",
+        ))
+        .build()
+        .unwrap();
+    let (a, b) = (render(&with_flat), render(&build(false)));
+    let diff = a
+        .pixels()
+        .iter()
+        .zip(b.pixels())
+        .map(|(p, q)| (*p - *q).abs().max_element() / q.max_element().max(1e-6))
+        .fold(0.0f32, f32::max);
+    assert!(diff < 1e-5, "a flat normal map changed the image by {diff}");
 }

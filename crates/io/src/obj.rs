@@ -57,9 +57,11 @@ pub const DEFAULT_MATERIAL: (&str, Material) = (
             specular: None,
             emission: None,
             alpha: None,
+            normal: None,
         },
         opacity: 1.0,
         alpha_cutoff: 0.0,
+        normal_scale: 1.0,
     },
 );
 
@@ -212,6 +214,7 @@ impl Textures {
             specular: load(&files.specular)?,
             emission: load(&files.emission)?,
             alpha: None,
+            normal: None,
         })
     }
 }

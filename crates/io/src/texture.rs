@@ -107,7 +107,7 @@ fn exr_error(path: &Path, e: crate::image::ImageError) -> LoadError {
             path,
             what: "pixels".into(),
             value: width.saturating_mul(height),
-            limit: strahl_scene::MAX_PIXELS as u64,
+            limit: strahl_scene::MAX_PIXELS,
         },
         E::Unsupported { what, .. } => LoadError::Unsupported { path, what },
         other => LoadError::Syntax {

@@ -439,6 +439,7 @@ fn material(t: &Tbl<'_>) -> Result<Material, LoadError> {
         maps: d.maps,
         opacity: d.opacity,
         alpha_cutoff: d.alpha_cutoff,
+        normal_scale: d.normal_scale,
     })
 }
 

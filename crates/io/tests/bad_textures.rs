@@ -365,19 +365,36 @@ fn bad_gltf_images() {
         report.ignored.iter().any(|s| s.contains("TEXCOORD_1")),
         "{report:?}"
     );
-    // normalTexture, occlusion and alphaMode MASK: listed as not read.
+    // normalTexture (read as linear data: a second texture of the same image), alphaMode
+    // MASK (a cut-out at the default cutoff 0.5) are read; occlusionTexture is listed.
     let json = textured(&uri(&png(1, 1)), tex).replace(
         r#""name": "mat","#,
-        r#""name": "mat", "alphaMode": "MASK", "normalTexture": {"index": 0}, "occlusionTexture": {"index": 0},"#,
+        r#""name": "mat", "alphaMode": "MASK", "normalTexture": {"index": 0, "scale": 0.5}, "occlusionTexture": {"index": 0},"#,
     );
     let (scene, report) = load_gltf_with_report(write(&d, "normal_map.gltf", &json)).unwrap();
-    assert_eq!(scene.textures().len(), 1);
-    for what in ["normalTexture", "occlusionTexture", "alphaMode Mask"] {
-        assert!(
-            report.ignored.iter().any(|s| s.contains(what)),
-            "{what}: {report:?}"
-        );
-    }
+    assert_eq!(scene.textures().len(), 2);
+    let m = scene
+        .materials()
+        .iter()
+        .find(|(n, _)| n == "mat")
+        .unwrap()
+        .1;
+    assert!(m.maps.normal.is_some() && m.normal_scale == 0.5);
+    assert!(m.is_cut_out() && m.alpha_cutoff == 0.5 && m.maps.alpha == m.maps.diffuse);
+    assert!(
+        report
+            .ignored
+            .iter()
+            .any(|s| s.contains("occlusionTexture")),
+        "{report:?}"
+    );
+    assert!(
+        !report
+            .ignored
+            .iter()
+            .any(|s| s.contains("normalTexture") || s.contains("Mask")),
+        "{report:?}"
+    );
 }
 
 #[test]

@@ -152,7 +152,7 @@ impl SceneShader<'_> {
     #[inline(never)]
     fn shade_textured(&self, o: &Object, batch: &Batch, face: usize, p: Vec3, n: Vec3) -> Vec3 {
         let face = if batch.single_id { 0 } else { face };
-        let m = self.material_at(o, face, p, n);
+        let (m, n) = self.material_at(o, face, p, n);
         local_model(self.lights, self.ambient(p, n), &m, p, n, self.eye)
     }
 
@@ -169,17 +169,21 @@ impl SceneShader<'_> {
         Vec3::from_slice(&a[..3]) * t + Vec3::from_slice(&a[3..6])
     }
 
-    /// The material at world point `p` with normal `n` on face `face` of a textured object.
-    fn material_at(&self, o: &Object, face: usize, p: Vec3, n: Vec3) -> Material {
-        let (attrs, scale) = match &o.shape {
+    /// The material at world point `p` with normal `n` on face `face` of a textured object,
+    /// and the normal bent by its normal map, if any.
+    fn material_at(&self, o: &Object, face: usize, p: Vec3, n: Vec3) -> (Material, Vec3) {
+        let (attrs, scale, b) = match &o.shape {
             Shape::Mesh(m) => {
                 let t = m.triangle(face);
                 let c = t.cross();
                 let area = |a: Vec3, b: Vec3| (a - p).cross(b - p).dot(c);
                 let b = Vec2::new(area(t.v2, t.v0), area(t.v0, t.v1)) / c.length_squared();
-                (o.attributes(face, b), m.uv_scale(face))
+                (o.attributes(face, b), m.uv_scale(face), b)
             }
-            Shape::Sphere(s) => (o.attributes(0, Sphere::uv((p - s.center) / s.radius)), None),
+            Shape::Sphere(s) => {
+                let uv = Sphere::uv((p - s.center) / s.radius);
+                (o.attributes(0, uv), None, uv)
+            }
         };
         let footprint = scale.map(|k| {
             let v = self.eye - p;
@@ -189,7 +193,15 @@ impl SceneShader<'_> {
             let tan = (camera.vertical_fov_degrees.to_radians() * 0.5).tan();
             distance * (2.0 * tan / camera.height() as f32) / cos * k
         });
-        self.scene.material_at(o.material, &attrs, footprint)
+        let material = self.scene.material_at(o.material, &attrs, footprint);
+        // A normal map bends the interpolated normal, as in the tracers.
+        let bent = self
+            .scene
+            .material(o.material)
+            .maps
+            .normal
+            .and_then(|_| self.scene.shading_normal(o, face, b, &attrs, footprint));
+        (material, bent.unwrap_or(n))
     }
 
     /// Gouraud's vertex attributes on a textured object: the diffuse lighting with ρ

@@ -163,7 +163,13 @@ impl SceneBuilder {
                     material: d.material.clone(),
                 }
             })?;
-            let (shape, removed, fixed) = place(d)?;
+            let (mut shape, removed, fixed) = place(d)?;
+            // A normal map needs tangents: made where the mesh has none.
+            if let Shape::Mesh(m) = &mut shape {
+                if self.materials[material].1.maps.normal.is_some() {
+                    *m = std::mem::take(m).with_generated_tangents();
+                }
+            }
             dropped += removed;
             repaired += fixed;
             finite3(|| format!("object `{}`: motion", d.name), d.motion)?;

@@ -75,6 +75,8 @@ pub struct Material {
     /// shadow rays pass through it (glTF `alphaMode: MASK` with its `alphaCutoff`). 0, the
     /// default, never cuts.
     pub alpha_cutoff: f32,
+    /// Scales the x and y of the normal map's vectors (glTF `normalTexture.scale`; default 1).
+    pub normal_scale: f32,
 }
 
 /// A texture of a scene: an index into [`crate::Scene::textures`], as returned by
@@ -95,6 +97,10 @@ pub struct Maps {
     /// Its alpha channel multiplies the coverage of an alpha cut-out
     /// ([`Material::alpha_cutoff`]; glTF's `baseColorTexture` alpha).
     pub alpha: Option<TextureId>,
+    /// A tangent-space normal map (linear RGB, `n = 2 T(uv) − 1`, +x along u, +y up in the
+    /// image, +z out of the surface; glTF `normalTexture`), bending the shading normal of
+    /// meshes with normals and texture coordinates ([`crate::Mesh::mapped_normal`]).
+    pub normal: Option<TextureId>,
 }
 
 impl Maps {
@@ -107,9 +113,15 @@ impl Maps {
 
     /// The textures that are set.
     pub fn iter(&self) -> impl Iterator<Item = TextureId> {
-        [self.diffuse, self.specular, self.emission, self.alpha]
-            .into_iter()
-            .flatten()
+        [
+            self.diffuse,
+            self.specular,
+            self.emission,
+            self.alpha,
+            self.normal,
+        ]
+        .into_iter()
+        .flatten()
     }
 }
 
@@ -128,6 +140,7 @@ impl Default for Material {
             maps: Maps::default(),
             opacity: 1.0,
             alpha_cutoff: 0.0,
+            normal_scale: 1.0,
         }
     }
 }
@@ -220,6 +233,15 @@ impl Material {
         self
     }
 
+    /// The same material with the tangent-space normal map `texture` (linear), its x and y
+    /// scaled by `scale`.
+    #[must_use]
+    pub fn with_normal_map(mut self, texture: TextureId, scale: f32) -> Self {
+        self.maps.normal = Some(texture);
+        self.normal_scale = scale;
+        self
+    }
+
     /// Whether it is an alpha cut-out somewhere (rays must test its coverage).
     #[inline]
     #[must_use]
@@ -292,6 +314,12 @@ impl Material {
             "[0, ∞)",
         )?;
         range(|| what("opacity"), self.opacity, 0.0, 1.0, false, "[0, 1]")?;
+        if !self.normal_scale.is_finite() {
+            return Err(SceneError::NonFinite {
+                what: what("normal_scale"),
+                value: self.normal_scale,
+            });
+        }
         range(
             || what("alpha_cutoff"),
             self.alpha_cutoff,

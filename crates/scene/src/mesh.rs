@@ -78,6 +78,10 @@ pub struct Mesh {
     pub uvs: Vec<Vec2>,
     /// Linear RGBA colours per vertex; empty if none.
     pub colors: Vec<Vec4>,
+    /// Tangents per vertex for normal maps: `xyz` along increasing u, `w = ±1` the handedness
+    /// (the bitangent is `w (n × t)`, toward decreasing v: "up" in the image); empty if none
+    /// ([`Mesh::with_generated_tangents`] makes them).
+    pub tangents: Vec<Vec4>,
 }
 
 impl Mesh {
@@ -117,6 +121,81 @@ impl Mesh {
     #[must_use]
     pub fn with_colors(self, colors: Vec<Vec4>) -> Self {
         Self { colors, ..self }
+    }
+
+    /// The same mesh with tangents, one per position (see [`Mesh::tangents`]).
+    #[must_use]
+    pub fn with_tangents(self, tangents: Vec<Vec4>) -> Self {
+        Self { tangents, ..self }
+    }
+
+    /// The same mesh with tangents made from its positions, normals and texture coordinates
+    /// where it has none: per face the tangent `∂p/∂u` and bitangent `−∂p/∂v` of its uv
+    /// parametrisation (Lengyel, "Computing Tangent Space Basis Vectors for an Arbitrary
+    /// Mesh", 2001), summed at each vertex, made orthogonal to the vertex normal
+    /// (Gram–Schmidt) and given the handedness of the summed bitangent. This is not
+    /// MikkTSpace (which glTF recommends): on a mesh whose uv layout mirrors or shears,
+    /// normal maps baked with MikkTSpace may differ along seams. Without normals or texture
+    /// coordinates, or with tangents already, the mesh is returned as it is.
+    #[must_use]
+    pub fn with_generated_tangents(self) -> Self {
+        if !self.tangents.is_empty() || self.normals.is_empty() || self.uvs.is_empty() {
+            return self;
+        }
+        let n = self.positions.len();
+        let (mut t, mut b) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
+        for face in &self.indices {
+            let [i, j, k] = face.map(|v| v as usize);
+            let (e1, e2) = (
+                self.positions[j] - self.positions[i],
+                self.positions[k] - self.positions[i],
+            );
+            let (d1, d2) = (self.uvs[j] - self.uvs[i], self.uvs[k] - self.uvs[i]);
+            let det = d1.perp_dot(d2);
+            if det == 0.0 || !det.is_finite() {
+                continue;
+            }
+            // e = ∂p/∂u du + ∂p/∂v dv for both edges, solved for the two derivatives.
+            let dpdu = (e1 * d2.y - e2 * d1.y) / det;
+            let dpdv = (e2 * d1.x - e1 * d2.x) / det;
+            for v in [i, j, k] {
+                t[v] += dpdu;
+                b[v] -= dpdv;
+            }
+        }
+        let tangents = (0..n)
+            .map(|v| {
+                let nv = self.normals[v];
+                let tv = (t[v] - nv * nv.dot(t[v])).normalize_or_zero();
+                let w = if nv.cross(tv).dot(b[v]) < 0.0 {
+                    -1.0
+                } else {
+                    1.0
+                };
+                tv.extend(w)
+            })
+            .collect();
+        Self { tangents, ..self }
+    }
+
+    /// The unit shading normal at barycentrics `b` of `face` bent by the tangent-space normal
+    /// `m` (a normal map's `2 T(uv) − 1`, `m.xy` already scaled): `normalize(mₓ t + m_y b + m_z n)`
+    /// in the interpolated frame of the vertex normals and tangents (t made orthogonal to n,
+    /// `b = w (n × t)`). `None` without normals and tangents, or where the frame degenerates.
+    ///
+    /// # Panics
+    /// If `face` is out of range.
+    #[must_use]
+    pub fn mapped_normal(&self, face: usize, b: Vec3, m: Vec3) -> Option<Vec3> {
+        let n = self.shading_normal(face, b)?;
+        let t4 = self.interpolate(&self.tangents, face, b, Vec4::ZERO)?;
+        let t = (t4.truncate() - n * n.dot(t4.truncate())).normalize_or_zero();
+        if t == Vec3::ZERO {
+            return Some(n);
+        }
+        let bt = n.cross(t) * if t4.w < 0.0 { -1.0 } else { 1.0 };
+        let bent = (t * m.x + bt * m.y + n * m.z).normalize_or_zero();
+        Some(if bent == Vec3::ZERO { n } else { bent })
     }
 
     /// Whether the mesh has shading normals.
@@ -272,12 +351,25 @@ impl Mesh {
             .iter()
             .map(|&[a, b, c]| if flip { [a, c, b] } else { [a, b, c] })
             .collect();
+        // Tangents are directions in the surface: mapped by M itself; a mirror flips the
+        // handedness.
+        let sign = if flip { -1.0 } else { 1.0 };
+        let tangents = self
+            .tangents
+            .iter()
+            .map(|t| {
+                (transform.matrix3 * t.truncate())
+                    .normalize_or_zero()
+                    .extend(t.w * sign)
+            })
+            .collect();
         Self {
             positions,
             indices,
             normals,
             uvs: self.uvs.clone(),
             colors: self.colors.clone(),
+            tangents,
         }
     }
 
@@ -360,6 +452,9 @@ impl Mesh {
                     if let Some(&c) = self.colors.get(v as usize) {
                         out.colors.push(c);
                     }
+                    if let Some(&t) = self.tangents.get(v as usize) {
+                        out.tangents.push(t);
+                    }
                     out.positions.len() as u32 - 1
                 });
             }
@@ -378,6 +473,7 @@ impl Mesh {
             ("normals", self.normals.len()),
             ("texture coordinates", self.uvs.len()),
             ("colours", self.colors.len()),
+            ("tangents", self.tangents.len()),
         ] {
             if count != 0 && count != vertices {
                 return Err(SceneError::AttributeCount {
@@ -403,6 +499,17 @@ impl Mesh {
                     what: what(),
                     value,
                     range: "[0, ∞)",
+                });
+            }
+        }
+        for (k, t) in self.tangents.iter().enumerate() {
+            let what = || format!("object `{name}`: tangent {k}");
+            finite3(what, t.truncate())?;
+            if t.w.abs() != 1.0 {
+                return Err(SceneError::OutOfRange {
+                    what: what(),
+                    value: t.w,
+                    range: "{−1, 1} (the handedness)",
                 });
             }
         }

@@ -1,6 +1,6 @@
 //! The scene: camera, materials, objects and lights, built and validated in one place.
 
-use glam::{Affine3A, Vec3, Vec4};
+use glam::{Affine3A, Vec2, Vec3, Vec4};
 use strahl_geometry::{Primitive, SurfacePoint};
 
 use crate::builder::MAX_DIFFUSE;
@@ -215,6 +215,38 @@ impl Scene {
             maps: Maps::default(),
             ..m
         }
+    }
+
+    /// The shading normal at a hit of `object`'s primitive `face` with surface parameters
+    /// `uv` ([`strahl_geometry::Hit::uv`]) and attributes `at`: bent by its material's normal
+    /// map where it has one and the mesh has normals, texture coordinates and tangents
+    /// ([`crate::Mesh::mapped_normal`], with the filter width `footprint` in texture units
+    /// where known), else `at.normal`.
+    #[must_use]
+    pub fn shading_normal(
+        &self,
+        object: &Object,
+        face: usize,
+        uv: Vec2,
+        at: &Attributes,
+        footprint: Option<f32>,
+    ) -> Option<Vec3> {
+        let m = &self.materials[object.material].1;
+        let (Some(id), Shape::Mesh(mesh), Some(st)) = (m.maps.normal, &object.shape, at.uv) else {
+            return at.normal;
+        };
+        let t = self.texture(id);
+        let v = match footprint {
+            Some(w) => t.lookup_footprint(st, w),
+            None => t.lookup(st),
+        }
+        .truncate()
+            * 2.0
+            - Vec3::ONE;
+        let s = m.normal_scale;
+        let b = Vec3::new(1.0 - uv.x - uv.y, uv.x, uv.y);
+        mesh.mapped_normal(face, b, Vec3::new(v.x * s, v.y * s, v.z))
+            .or(at.normal)
     }
 
     /// Whether a surface of material `index` with the attributes `at` is cut out (its

@@ -23,7 +23,7 @@ impl Cutouts<'_, '_> {
             if !self.0.is_cut(&hit) {
                 return Some(hit);
             }
-            if !(hit.t > r.t_min) {
+            if hit.t.is_nan() || hit.t <= r.t_min {
                 return closest.then_some(hit);
             }
             r.t_min = hit.t;

@@ -29,8 +29,8 @@
 //! has an example per crate).
 
 pub mod ambient;
-pub mod distributed;
 mod cutout;
+pub mod distributed;
 mod light;
 pub mod optics;
 mod recursion;

@@ -62,11 +62,7 @@ impl Whitted {
         });
         // With alpha cut-outs every query skips the cut points.
         let masked = Cutouts(view);
-        let geometry: &dyn Intersect = if view.cutouts {
-            &masked
-        } else {
-            view.geometry
-        };
+        let geometry: &dyn Intersect = if view.cutouts { &masked } else { view.geometry };
         let Some(hit) = geometry.intersect(ray) else {
             cx.stats.stops.no_hit += 1;
             let background = view.scene.escaped(ray.direction);

@@ -174,21 +174,28 @@ impl<'a> View<'a> {
             }
             _ => (None, at.point),
         };
-        let material = if self.textured {
-            // The ray cone of a camera ray (Akenine-Möller et al. 2019): its width at the hit
-            // is the distance times the spread of one camera sample, over the cosine.
-            let footprint = match &object.shape {
-                Shape::Mesh(m) if depth == 0 && self.mip[object.material] => {
-                    let len = ray.direction.length();
-                    let cos = (at.normal.dot(ray.direction) / len).abs().max(0.1);
-                    let cone = hit.t * len * self.spread / cos;
-                    m.uv_scale(face).map(|s| cone * s)
-                }
-                _ => None,
-            };
-            self.scene.material_at(object.material, &attrs, footprint)
+        if !self.textured {
+            return (*self.scene.material(object.material), normal, lit);
+        }
+        // The ray cone of a camera ray (Akenine-Möller et al. 2019): its width at the hit is
+        // the distance times the spread of one camera sample, over the cosine.
+        let footprint = match &object.shape {
+            Shape::Mesh(m) if depth == 0 && self.mip[object.material] => {
+                let len = ray.direction.length();
+                let cos = (at.normal.dot(ray.direction) / len).abs().max(0.1);
+                let cone = hit.t * len * self.spread / cos;
+                m.uv_scale(face).map(|s| cone * s)
+            }
+            _ => None,
+        };
+        let material = self.scene.material_at(object.material, &attrs, footprint);
+        // A normal map bends the shading normal (the terminator point stays the vertex
+        // normals': it follows the geometry, not the map).
+        let normal = if self.scene.material(object.material).maps.normal.is_some() {
+            self.scene
+                .shading_normal(object, face, hit.uv, &attrs, footprint)
         } else {
-            *self.scene.material(object.material)
+            normal
         };
         (material, normal, lit)
     }
@@ -202,7 +209,8 @@ impl<'a> View<'a> {
             return false;
         }
         let face = (p - self.first[o]) as usize;
-        self.scene.is_cut(object.material, &object.attributes(face, hit.uv))
+        self.scene
+            .is_cut(object.material, &object.attributes(face, hit.uv))
     }
 
     /// The name of the object of primitive `p`.

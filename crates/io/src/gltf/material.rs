@@ -107,7 +107,6 @@ impl Pbr {
                 ));
             }
         };
-        texture("normalTexture", m.normal_texture().is_some());
         texture("occlusionTexture", m.occlusion_texture().is_some());
         texture(
             "transmissionTexture",
@@ -145,6 +144,7 @@ impl Pbr {
             maps: Maps::default(),
             opacity: 1.0,
             alpha_cutoff: 0.0,
+            normal_scale: 1.0,
         }
     }
 }

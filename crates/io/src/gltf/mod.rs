@@ -24,6 +24,7 @@
 //! | primitive without a material | the material `#default`: glTF's default material (white, metallic 1, roughness 1) |
 //! | `NORMAL` (`VEC3` of `FLOAT`) | the mesh's shading normals ([`Mesh::normals`](strahl_scene::Mesh::normals)), placed by the inverse transpose of the world transform; a NaN or zero normal is repaired by the scene (the face's normal is used there) and counted in [`Scene::repaired_normals`](strahl_scene::Scene::repaired_normals); without `NORMAL` the mesh is faceted |
 //! | `TEXCOORD_0` (`VEC2` of `FLOAT`, or of normalized `UNSIGNED_BYTE` / `UNSIGNED_SHORT`: `c/255`, `c/65535`) | the mesh's texture coordinates ([`Mesh::uvs`](strahl_scene::Mesh::uvs)), as they are: glTF's v runs down the image, as strahl's does; further sets (`TEXCOORD_1`, …) are not read |
+//! | `TANGENT` (`VEC4`: xyz, w = ±1 the handedness) | [`Mesh::tangents`](strahl_scene::Mesh::tangents), for normal maps |
 //! | `COLOR_0` (`VEC3` or `VEC4`, `FLOAT` or normalized `UNSIGNED_BYTE` / `UNSIGNED_SHORT`) | the mesh's linear RGBA vertex colours ([`Mesh::colors`](strahl_scene::Mesh::colors); a `VEC3`'s alpha is 1), which multiply ρ; further sets are not read |
 //! | no point light strahl reads and no object with an emitting material | a uniform white [`Environment`] of radiance 1 (what glTF viewers light such a file with), said in [`GltfReport::notes`] |
 //!
@@ -68,7 +69,8 @@
 //! | `baseColorTexture` (sRGB) | [`Maps::diffuse`](strahl_scene::Maps::diffuse): ρ above stays the factor's, and the texture and `COLOR_0` multiply it at each point (`ρ(uv) = ρ ⊙ T(uv) ⊙ c`, the specification's `baseColorFactor × baseColorTexture × COLOR_0`); in a material with metallic m > 0 the metallic part (kₛ, k_r) keeps the factor alone, which is listed |
 //! | `emissiveTexture` (sRGB) | [`Maps::emission`](strahl_scene::Maps::emission): `L_e(uv) = emissiveFactor × emissiveStrength × T(uv)` |
 //! | `metallicRoughnessTexture` (linear) | its means over the image multiply the factors before the mapping above: `m = metallicFactor × mean(B)`, `r = roughnessFactor × mean(G)`; strahl's materials have one metallic and roughness, so the variation is lost and the texture is listed in [`GltfReport::ignored`] with the means |
-//! | `normalTexture`, `occlusionTexture`, `transmissionTexture` | not read, listed in [`GltfReport::ignored`] |
+//! | `normalTexture` (linear) with its `scale` | [`Material::with_normal_map`](strahl_scene::Material::with_normal_map): bends the shading normal in the tangent frame of `TANGENT`, or of tangents strahl makes where the file has none ([`Mesh::with_generated_tangents`](strahl_scene::Mesh::with_generated_tangents): per-face uv derivatives, not MikkTSpace) |
+//! | `occlusionTexture`, `transmissionTexture` | not read, listed in [`GltfReport::ignored`] |
 //! | a texture reference with `texCoord` ≠ 0 | not read (only `TEXCOORD_0` is), listed; the factor alone is used |
 //! | image `uri`: a `data:` URI (base64), or a file relative to the glTF file's folder (percent-decoded) | the bytes, decoded as PNG or JPEG by their content ([`crate::texture`]; `mimeType` is not needed), at most [`strahl_scene::MAX_TEXELS`] texels |
 //! | image `bufferView` (GLB, or any buffer) | the same, from the view's bytes |
@@ -182,15 +184,26 @@ pub fn load_gltf_with_report(path: impl AsRef<Path>) -> Result<(Scene, GltfRepor
         let table = format!("material \"{name}\"");
         let (mut pbr, notes) = Pbr::read(path, &table, &material)?;
         report.ignored.extend(notes);
+        let mut normal_scale = 1.0;
         let maps = images.maps(
             &mut builder,
             &table,
             &material,
             &mut pbr,
+            &mut normal_scale,
             &mut report.ignored,
         )?;
+        if !normal_scale.is_finite() {
+            return Err(LoadError::Invalid {
+                path: path.to_path_buf(),
+                table,
+                key: "normalTexture.scale".into(),
+                message: format!("{normal_scale} is not finite"),
+            });
+        }
         let mut m = Material {
             maps,
+            normal_scale,
             ..pbr.to_material()
         };
         if material.alpha_mode() == gltf::material::AlphaMode::Mask {

@@ -21,7 +21,8 @@ pub(super) struct Images<'a> {
     document: &'a gltf::Document,
     buffers: &'a [Vec<u8>],
     /// The scene's texture of each glTF texture read as sRGB colour.
-    added: HashMap<usize, TextureId>,
+    /// By (texture index, read as sRGB).
+    added: HashMap<(usize, bool), TextureId>,
     /// The linear mean of each glTF texture read as data (metallic-roughness).
     means: HashMap<usize, glam::Vec4>,
 }
@@ -44,13 +45,15 @@ impl<'a> Images<'a> {
     /// The maps of material `m` (named `table` in messages and notes): `baseColorTexture` →
     /// diffuse, `emissiveTexture` → emission, both sRGB and added to `builder`;
     /// `metallicRoughnessTexture`'s mean metallic (B) and roughness (G) multiply `pbr`'s
-    /// factors. What is lost is listed in `ignored`.
+    /// factors; `normalTexture` (linear) → normal, its scale to `normal_scale`. What is lost
+    /// is listed in `ignored`.
     pub(super) fn maps(
         &mut self,
         builder: &mut SceneBuilder,
         table: &str,
         m: &gltf::Material<'a>,
         pbr: &mut Pbr,
+        normal_scale: &mut f32,
         ignored: &mut Vec<String>,
     ) -> Result<Maps, LoadError> {
         let pbr_json = m.pbr_metallic_roughness();
@@ -95,6 +98,17 @@ impl<'a> Images<'a> {
         if let Some(t) = emissive {
             maps.emission = Some(self.add(builder, &t, ignored)?);
         }
+        if let Some(n) = m.normal_texture() {
+            if n.tex_coord() == 0 {
+                maps.normal = Some(self.add_as(builder, &n.texture(), ignored, false)?);
+                *normal_scale = n.scale();
+            } else {
+                ignored.push(format!(
+                    "{table}: normalTexture uses TEXCOORD_{} (only TEXCOORD_0 is read)",
+                    n.tex_coord()
+                ));
+            }
+        }
         Ok(maps)
     }
 
@@ -105,13 +119,25 @@ impl<'a> Images<'a> {
         t: &gltf::Texture<'_>,
         ignored: &mut Vec<String>,
     ) -> Result<TextureId, LoadError> {
-        if let Some(&id) = self.added.get(&t.index()) {
+        self.add_as(builder, t, ignored, true)
+    }
+
+    /// The scene's texture of glTF texture `t` read as sRGB colour or linear data, added on
+    /// first use.
+    fn add_as(
+        &mut self,
+        builder: &mut SceneBuilder,
+        t: &gltf::Texture<'_>,
+        ignored: &mut Vec<String>,
+        srgb: bool,
+    ) -> Result<TextureId, LoadError> {
+        if let Some(&id) = self.added.get(&(t.index(), srgb)) {
             return Ok(id);
         }
         let (wrap, filter) = sampler(t, ignored);
-        let texture = self.decode(t, true)?.with_wrap(wrap).with_filter(filter);
+        let texture = self.decode(t, srgb)?.with_wrap(wrap).with_filter(filter);
         let id = builder.add_texture(self.name(t), texture);
-        self.added.insert(t.index(), id);
+        self.added.insert((t.index(), srgb), id);
         Ok(id)
     }
 

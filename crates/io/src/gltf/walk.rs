@@ -237,6 +237,14 @@ impl Walk<'_> {
             mesh.uvs = accessor::read_vec2(&at("TEXCOORD_0"), &a, self.buffers)?;
             check("TEXCOORD_0", mesh.uvs.len())?;
         }
+        if let Some(a) = primitive.get(&gltf::Semantic::Tangents) {
+            // VEC4: xyz the tangent, w = ±1 the handedness (snapped to its sign).
+            mesh.tangents = accessor::read_color(&at("TANGENT"), &a, self.buffers)?
+                .into_iter()
+                .map(|t| t.truncate().extend(if t.w < 0.0 { -1.0 } else { 1.0 }))
+                .collect();
+            check("TANGENT", mesh.tangents.len())?;
+        }
         if let Some(a) = primitive.get(&gltf::Semantic::Colors(0)) {
             mesh.colors = accessor::read_color(&at("COLOR_0"), &a, self.buffers)?;
             check("COLOR_0", mesh.colors.len())?;

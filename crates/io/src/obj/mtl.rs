@@ -212,6 +212,7 @@ pub(super) fn material(
         maps: Maps::default(),
         opacity: 1.0,
         alpha_cutoff: 0.0,
+        normal_scale: 1.0,
     })
 }
 
