@@ -1,6 +1,6 @@
 //! A real asset in every pipeline: the committed glTF model (`examples/assets/`, vertex
-//! normals, texture coordinates, base-colour textures, no light) loads with its default
-//! environment and renders in each pipeline; those that use the environment show the
+//! normals, texture coordinates, base-colour textures, a normal map, an alpha cut-out, vertex
+//! colours, no light) loads with its default environment and renders in each pipeline; those that use the environment show the
 //! textures (the checker's two colours), radiosity (emitters only) says it is unlit.
 
 use strahl::combined::RadiosityTrace;
@@ -23,8 +23,22 @@ fn model() -> Scene {
     );
     let scene = scene.with_resolution(48, 48).unwrap();
     assert!(scene.environment().is_some());
-    assert_eq!(scene.textures().len(), 2);
-    assert!(scene.features().textures && scene.features().shading_normals);
+    // Two colour checkers, the leaf's RGBA disc, the floor's normal map.
+    assert_eq!(scene.textures().len(), 4);
+    let f = scene.features();
+    assert!(f.textures && f.shading_normals && f.cutouts);
+    assert!(
+        scene
+            .materials()
+            .iter()
+            .any(|(_, m)| m.maps.normal.is_some())
+    );
+    assert!(
+        scene
+            .objects()
+            .iter()
+            .any(|o| matches!(&o.shape, strahl::scene::Shape::Mesh(m) if m.has_colors()))
+    );
     scene
 }
 

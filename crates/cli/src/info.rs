@@ -82,6 +82,8 @@ fn describe(scene: &Scene, name: &str) -> String {
             ("diffuse", m.maps.diffuse),
             ("specular", m.maps.specular),
             ("emission", m.maps.emission),
+            ("alpha cut-out", m.maps.alpha),
+            ("normal map", m.maps.normal),
         ]
         .into_iter()
         .filter_map(|(what, id)| {

@@ -24,17 +24,26 @@
 //! # The shadow terminator
 //!
 //! On a coarse smooth mesh the shading normal can face a light that the flat face itself turns
-//! away from, so shadow rays from the face's points hit the neighbouring faces: the shadow's
-//! edge shows the polygons ("the terminator problem"). [`Mesh::terminator_point`] moves the
-//! shading point onto the curved surface the vertex normals describe (Hanika, "Hacking the
-//! Shadow Terminator", Ray Tracing Gems II, ch. 4, 2021): with `p` the point on the face,
+//! away from (`n_s · l > 0 > n_g · l`). As in pbrt (whose BSDFs reflect only where both
+//! directions lie on the same side of the geometric surface), that light is not received: the
+//! lit region ends at the faces' own terminator, a band at most a face wide whose error is of
+//! first order in the tessellation (measured by the facade's `tests/shading_normals.rs`: at
+//! 16 rings up to 5 % of the light's scale there, against 0.8 % elsewhere).
+//!
+//! Where the face does turn toward the light, a shadow ray from the flat point itself can still
+//! graze or hit the neighbouring faces that the vertex normals say bulge above it (in concave
+//! regions, and at grazing light). [`Mesh::terminator_point`] moves the point where shadow rays
+//! start onto the curved surface the vertex normals describe (Hanika, "Hacking the Shadow
+//! Terminator", Ray Tracing Gems II, ch. 4, 2021): with `p` the point on the face,
 //!
 //! ```text
 //! qᵢ = p − min(0, (p − vᵢ) · nᵢ) nᵢ,   p′ = b₀ q₀ + b₁ q₁ + b₂ q₂
 //! ```
 //!
 //! (each `qᵢ` is `p` lifted onto vertex i's tangent plane where it lies below it). Shadow rays
-//! start at `p′`; on a flat region (all nᵢ equal to the face normal) `p′ = p`.
+//! start at `p′`; on a flat region (all nᵢ equal to the face normal) `p′ = p`. On a convex mesh
+//! lit from outside, no neighbouring face can block a face that turns toward the light, so
+//! there the lift changes little.
 //!
 //! # Texture coordinates and colours
 //!

@@ -20,7 +20,25 @@
 //!   wrong side of the surface contributes nothing;
 //! - **depth of field:** the camera's thin lens, one lens point per pixel sample;
 //! - **motion blur:** one instant of the shutter per pixel sample, when something moves and the
-//!   shutter is open over an interval.
+//!   shutter is open over an interval;
+//! - **the environment** ([`strahl_scene::Environment`]): light from far away, estimated at
+//!   each shading point by `light_samples` directions drawn from the image in proportion to
+//!   luminance × sin θ (piecewise constant per texel, mixed with 10 % uniform directions so
+//!   every direction that carries light has a density) and as many BRDF samples, weighted by
+//!   the power heuristic; a uniform environment by the BRDF samples alone (for a Lambertian
+//!   point they are exact: `f L cos θ / p = ρ L`). Shadow rays go to infinity. Rays that escape
+//!   see the environment in place of the background.
+//!
+//! Shading normals, textures, vertex colours and alpha cut-outs follow the scene
+//! ([`strahl_scene::mesh`], [`strahl_scene::material`]): the shading normal gives the cosines,
+//! the BRDF and the ideal directions, the geometric normal decides the sides (no light below
+//! the geometric surface, a mirror or refracted direction on the wrong side taken about the
+//! geometric normal), and textures are looked up with the footprint of the camera ray's cone
+//! (Akenine-Möller et al., "Texture Level of Detail Strategies for Real-Time Ray Tracing",
+//! Ray Tracing Gems, ch. 20, 2019: the distance times the angle of one camera sample, the
+//! pixel's divided by √spp, over the cosine; deeper rays take level 0). The Whitted tracer
+//! does the same, with the environment as an unoccluded ambient term (its irradiance E(n)/π
+//! by spherical harmonics).
 //!
 //! Each pixel sample draws its numbers from the padded Owen-scrambled Sobol' sampler (with
 //! [`Pattern::Sobol`], the default; `strahl_sampling::sobol`), or from its own independent
