@@ -113,3 +113,37 @@ fn the_textured_model_renders_in_every_pipeline() {
     .unwrap();
     assert_eq!(solved.unlit, Some(Unlit::NoLight));
 }
+
+/// The same model with external image files and as a GLB (images in buffer views): the same
+/// meshes, materials and texels as the embedded file, and so the same image.
+#[test]
+fn external_images_and_glb_load_the_same_model() {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/scenes/textured");
+    let embedded = model();
+    for file in ["textured_sphere_external.gltf", "textured_sphere.glb"] {
+        let (scene, _) = strahl::io::load_gltf_with_report(format!("{dir}/{file}")).expect(file);
+        let scene = scene.with_resolution(48, 48).unwrap();
+        assert_eq!(scene.objects(), embedded.objects(), "{file}");
+        let materials = |s: &Scene| s.materials().iter().map(|(_, m)| *m).collect::<Vec<_>>();
+        assert_eq!(materials(&scene), materials(&embedded), "{file}");
+        let textures = |s: &Scene| {
+            s.textures()
+                .iter()
+                .map(|(_, t)| t.clone())
+                .collect::<Vec<_>>()
+        };
+        assert!(
+            textures(&scene) == textures(&embedded),
+            "{file}: the texels differ"
+        );
+        let render = |s: &Scene| {
+            Distributed::default()
+                .render(s, &strahl::geometry_of(s))
+                .image()
+        };
+        assert!(
+            render(&scene) == render(&embedded),
+            "{file}: the image differs"
+        );
+    }
+}

@@ -116,3 +116,35 @@ gltf = {
 }
 with open("examples/assets/textured_sphere.gltf", "w") as out:
     json.dump(gltf, out, indent=1)
+
+# The same model twice more, for the tests: with external images (files beside the .gltf) and
+# as a GLB (images in buffer views of its binary chunk).
+import copy, os
+os.makedirs("tests/scenes/textured", exist_ok=True)
+pngs = [base64.b64decode(im["uri"].split(",", 1)[1]) for im in gltf["images"]]
+ext = copy.deepcopy(gltf)
+for k, data in enumerate(pngs):
+    name = "image%d.png" % k
+    with open("tests/scenes/textured/" + name, "wb") as f:
+        f.write(data)
+    ext["images"][k] = {"uri": name}
+with open("tests/scenes/textured/textured_sphere_external.gltf", "w") as out:
+    json.dump(ext, out, indent=1)
+glb = copy.deepcopy(gltf)
+bin_ = bytearray(buf)
+glb_views = glb["bufferViews"]
+for k, data in enumerate(pngs):
+    while len(bin_) % 4:
+        bin_ += b"\0"
+    glb_views.append({"buffer": 0, "byteOffset": len(bin_), "byteLength": len(data)})
+    bin_ += data
+    glb["images"][k] = {"bufferView": len(glb_views) - 1, "mimeType": "image/png"}
+while len(bin_) % 4:
+    bin_ += b"\0"
+glb["buffers"] = [{"byteLength": len(bin_)}]
+js = json.dumps(glb).encode()
+while len(js) % 4:
+    js += b" "
+body = struct.pack("<II", len(js), 0x4E4F534A) + js + struct.pack("<II", len(bin_), 0x004E4942) + bytes(bin_)
+with open("tests/scenes/textured/textured_sphere.glb", "wb") as out:
+    out.write(struct.pack("<III", 0x46546C67, 2, 12 + len(body)) + body)

@@ -84,9 +84,17 @@ pub fn back_end(
             x1: width,
             y1: (y0 + band_rows).min(height),
         };
-        band(
-            geometry, batches, shader, rect, background, samples, &bins[b],
-        )
+        // Two instances of the band loop: with the alpha test, and without it (as small as
+        // before cut-outs existed).
+        if shader.discards() {
+            band::<true>(
+                geometry, batches, shader, rect, background, samples, &bins[b],
+            )
+        } else {
+            band::<false>(
+                geometry, batches, shader, rect, background, samples, &bins[b],
+            )
+        }
     });
     let mut image = Image::new(width, height);
     let n = width as usize * height as usize;
@@ -110,7 +118,22 @@ pub fn back_end(
     }
 }
 
-fn band(
+/// [`Shader::discard`] of fragment `f` of face `face` of `batch` (out of line: the fragment
+/// loop of shaders without cut-outs stays as small as before).
+#[inline(never)]
+fn discarded(shader: &dyn Shader, batch: &Batch, face: u32, f: &Fragment) -> bool {
+    shader.discard(&ShadeInput {
+        batch,
+        face,
+        x: f.x,
+        y: f.y,
+        depth: f.depth,
+        attrs: &f.attrs,
+        face_constant: Vec3::ZERO,
+    })
+}
+
+fn band<const CUTOUTS: bool>(
     geometry: &Geometry,
     batches: &[Batch],
     shader: &dyn Shader,
@@ -122,7 +145,6 @@ fn band(
     let w = (rect.x1 - rect.x0) as usize;
     let n = w * (rect.y1 - rect.y0) as usize;
     let k = samples.map_or(1, |p| p.samples_per_pixel() as usize);
-    let shader_discards = shader.discards();
     let mut offsets = Vec::new();
     if let Some(pattern) = samples {
         offsets.resize(n * k, Vec2::ZERO);
@@ -153,21 +175,10 @@ fn band(
             let batch = &batches[t.batch as usize];
             let id = batch.primitive(t.face as usize);
             let stats = &mut out.stats;
-            let cutout = shader_discards;
             let emit = |f: Fragment| {
                 let i = index(f.x, f.y);
                 // The alpha test, before the depth test: a cut-out point is not there.
-                if cutout
-                    && shader.discard(&ShadeInput {
-                        batch,
-                        face: t.face,
-                        x: f.x,
-                        y: f.y,
-                        depth: f.depth,
-                        attrs: &f.attrs,
-                        face_constant: Vec3::ZERO,
-                    })
-                {
+                if CUTOUTS && discarded(shader, batch, t.face, &f) {
                     return;
                 }
                 // The depth test `z < stored` (false for NaN).
