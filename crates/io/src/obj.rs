@@ -98,14 +98,17 @@ pub const OBJ_RESOLUTION: [u32; 2] = [512, 512];
 /// | `map_Kd file` | [`Maps::diffuse`]: ρ(uv) = `Kd` ⊙ T(uv) (the MTL convention: the map multiplies `Kd`); without `Kd`, `Kd` = 0.999 (ρ < 1) |
 /// | `map_Ks file` | [`Maps::specular`]: kₛ(uv) = `Ks` ⊙ T(uv); without `Ks`, `Ks` = 1; it multiplies the Phong kₛ, so it has no effect under `illum` 0, 1 and 3–9 (where kₛ is 0) |
 /// | `map_Ke file` | [`Maps::emission`]: L_e(uv) = `Ke` ⊙ T(uv); without `Ke`, `Ke` = 1 |
-/// | `map_d`, `map_Bump`, `bump`, `norm`, `disp`, `decal`, `refl`, `map_Ka`, `map_Ns` | not read (their files are not opened): surfaces are opaque and shaded by their mesh normals |
+/// | `map_d file` | [`Maps::alpha`]: an alpha cut-out at coverage ½, the coverage the image's alpha, or its first channel if it has no alpha below 1 (a grey map) |
+/// | `norm file` | [`Maps::normal`]: a tangent-space normal map, linear (`-bm` scales its x and y) |
+/// | `map_Bump file`, `bump file` | [`Maps::normal`]: the height map (first channel, linear) made into a normal map by central differences, `n = normalize(−bm ∂h/∂x, bm ∂h/∂y, 1)` per texel (x right, y up; `-bm`, default 1); `norm` wins if both are given |
+/// | `disp`, `decal`, `refl`, `map_Ka`, `map_Ns` | not read (their files are not opened) |
 ///
 /// The keys are matched in any case (`map_kd`). Files are relative to the MTL file's folder
 /// (a `\` in a name that does not exist is read as `/`), decoded as PNG or JPEG by content
 /// ([`crate::texture`]), as sRGB colour, with [`Filter::Trilinear`] (mip-mapped) and
 /// [`Wrap::Repeat`](strahl_scene::Wrap::Repeat), or [`Wrap::Clamp`](strahl_scene::Wrap::Clamp)
 /// with the option `-clamp on`. The options `-blendu`, `-blendv`, `-bm`, `-boost`, `-cc`,
-/// `-imfchan`, `-mm`, `-o`, `-s`, `-t` and `-texres` are accepted and ignored (no texture
+/// `-imfchan`, `-mm`, `-o`, `-s`, `-t` and `-texres` are accepted and ignored but for `-bm` (the multiplier of `map_Bump` and `norm`) (no texture
 /// offset or scale: the map covers uv [0, 1]² once); another option is an error. An image
 /// file used by several maps (with the same wrap mode) is loaded once and is one scene
 /// texture, named by its file name.
@@ -143,6 +146,13 @@ pub fn load_obj(path: impl AsRef<Path>) -> Result<Scene, LoadError> {
         let files = map_files(file, m).map_err(ctx)?;
         let mut mapped = material(file, m, &files).map_err(ctx)?;
         mapped.maps = textures.maps(&mut builder, &table, file, &files)?;
+        if mapped.maps.alpha.is_some() {
+            // `map_d`: cut out where the coverage is below one half.
+            mapped.alpha_cutoff = 0.5;
+        }
+        if let Some(n) = &files.normal {
+            mapped.normal_scale = n.bm;
+        }
         builder = builder.material(m.name.clone(), mapped);
     }
     let mut default = None;
@@ -174,10 +184,61 @@ pub fn load_obj(path: impl AsRef<Path>) -> Result<Scene, LoadError> {
     scene.with_camera(camera).map_err(scene_err)
 }
 
-/// The textures of the MTL maps, each image file (with its wrap mode) loaded once.
+/// How an MTL map's image is read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+enum Reading {
+    /// sRGB colour (`map_Kd`, `map_Ks`, `map_Ke`).
+    Colour,
+    /// Coverage in alpha (`map_d`): the image's alpha, or its first channel if it has none.
+    Coverage,
+    /// A linear tangent-space normal map (`norm`).
+    Normal,
+    /// A height map (`map_Bump`) made into a normal map, with `-bm` as bits.
+    Height(u32),
+}
+
+/// The textures of the MTL maps, each image file (with its wrap mode and reading) loaded once.
 #[derive(Default)]
 struct Textures {
-    loaded: std::collections::HashMap<(PathBuf, strahl_scene::Wrap), TextureId>,
+    loaded: std::collections::HashMap<(PathBuf, strahl_scene::Wrap, Reading), TextureId>,
+}
+
+/// `t` with its coverage in alpha: its own alpha where some texel has one below 1, else its
+/// first channel (a grey `map_d`).
+fn coverage(t: &strahl_scene::Texture) -> Result<strahl_scene::Texture, strahl_scene::SceneError> {
+    let [w, h] = t.resolution();
+    let texels: Vec<glam::Vec4> = (0..i64::from(h))
+        .flat_map(|y| (0..i64::from(w)).map(move |x| (x, y)))
+        .map(|(x, y)| t.texel(0, x, y))
+        .collect();
+    let has_alpha = texels.iter().any(|c| c.w < 1.0);
+    let texels = texels
+        .into_iter()
+        .map(|c| if has_alpha { c } else { c.with_w(c.x) })
+        .collect();
+    strahl_scene::Texture::new(w, h, texels)
+}
+
+/// The normal map of height map `t` (its first channel, heights in [0, 1]) with bump
+/// multiplier `bm`: central differences per texel under the wrap mode,
+/// `n = normalize(−bm ∂h/∂x, bm ∂h/∂y, 1)` with x right and y up in the image (so ∂h/∂y is
+/// `(h(y − 1) − h(y + 1))/2` in rows counted down), stored as `n/2 + ½`.
+fn bump_to_normals(
+    t: &strahl_scene::Texture,
+    bm: f32,
+) -> Result<strahl_scene::Texture, strahl_scene::SceneError> {
+    let [w, h] = t.resolution();
+    let height = |x: i64, y: i64| t.texel(0, x, y).x;
+    let texels = (0..i64::from(h))
+        .flat_map(|y| (0..i64::from(w)).map(move |x| (x, y)))
+        .map(|(x, y)| {
+            let dx = (height(x + 1, y) - height(x - 1, y)) * 0.5;
+            let dy = (height(x, y - 1) - height(x, y + 1)) * 0.5;
+            let n = glam::Vec3::new(-bm * dx, -bm * dy, 1.0).normalize();
+            (n * 0.5 + glam::Vec3::splat(0.5)).extend(1.0)
+        })
+        .collect();
+    strahl_scene::Texture::new(w, h, texels)
 }
 
 impl Textures {
@@ -190,31 +251,56 @@ impl Textures {
         mtl: &Path,
         files: &MapFiles,
     ) -> Result<Maps, LoadError> {
-        let mut load = |map: &Option<MapFile>| -> Result<Option<TextureId>, LoadError> {
-            let Some(map) = map else { return Ok(None) };
-            let key = (map.file.clone(), map.wrap);
-            if let Some(&id) = self.loaded.get(&key) {
-                return Ok(Some(id));
-            }
-            let context = format!("{} of {table} in {}", map.key, mtl.display());
-            let texture = crate::texture::load_texture(&map.file, true)
-                .map_err(|e| with_context(e, &context))?
+        let mut load =
+            |map: &Option<MapFile>, reading: Reading| -> Result<Option<TextureId>, LoadError> {
+                let Some(map) = map else { return Ok(None) };
+                let reading = match reading {
+                    Reading::Height(_) => Reading::Height(map.bm.to_bits()),
+                    r => r,
+                };
+                let key = (map.file.clone(), map.wrap, reading);
+                if let Some(&id) = self.loaded.get(&key) {
+                    return Ok(Some(id));
+                }
+                let context = format!("{} of {table} in {}", map.key, mtl.display());
+                let image = crate::texture::load_texture(&map.file, reading == Reading::Colour)
+                    .map_err(|e| with_context(e, &context))?
+                    .with_wrap(map.wrap);
+                let scene_error = |source| {
+                    with_context(
+                        LoadError::Scene {
+                            path: map.file.clone(),
+                            source,
+                        },
+                        &context,
+                    )
+                };
+                let texture = match reading {
+                    Reading::Colour | Reading::Normal => image,
+                    Reading::Coverage => coverage(&image).map_err(scene_error)?,
+                    Reading::Height(_) => bump_to_normals(&image, map.bm).map_err(scene_error)?,
+                }
                 .with_wrap(map.wrap)
                 .with_filter(Filter::Trilinear);
-            let name = map.file.file_name().map_or_else(
-                || map.file.display().to_string(),
-                |n| n.to_string_lossy().into_owned(),
-            );
-            let id = builder.add_texture(name, texture);
-            self.loaded.insert(key, id);
-            Ok(Some(id))
+                let name = map.file.file_name().map_or_else(
+                    || map.file.display().to_string(),
+                    |n| n.to_string_lossy().into_owned(),
+                );
+                let id = builder.add_texture(name, texture);
+                self.loaded.insert(key, id);
+                Ok(Some(id))
+            };
+        // `norm` wins over `map_Bump` where an entry gives both.
+        let normal = match load(&files.normal, Reading::Normal)? {
+            Some(id) => Some(id),
+            None => load(&files.bump, Reading::Height(0))?,
         };
         Ok(Maps {
-            diffuse: load(&files.diffuse)?,
-            specular: load(&files.specular)?,
-            emission: load(&files.emission)?,
-            alpha: None,
-            normal: None,
+            diffuse: load(&files.diffuse, Reading::Colour)?,
+            specular: load(&files.specular, Reading::Colour)?,
+            emission: load(&files.emission, Reading::Colour)?,
+            alpha: load(&files.alpha, Reading::Coverage)?,
+            normal,
         })
     }
 }

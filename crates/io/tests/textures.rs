@@ -85,6 +85,18 @@ fn png_and_jpeg_decode_to_the_documented_texels() {
 /// and a clamped `map_Ke`.
 fn write_obj(d: &Path) -> PathBuf {
     write_png(&d.join("wood.png"));
+    // A grey coverage map (0 and 255, opaque alpha) and a height ramp 0, 64, 128, 192.
+    let grey = |v: &[u8]| v.iter().flat_map(|&g| [g, g, g, 255]).collect::<Vec<u8>>();
+    std::fs::write(
+        d.join("alpha.png"),
+        encode(&grey(&[0, 255]), 2, 1, ImageFormat::Png),
+    )
+    .unwrap();
+    std::fs::write(
+        d.join("bump.png"),
+        encode(&grey(&[0, 64, 128, 192]), 4, 1, ImageFormat::Png),
+    )
+    .unwrap();
     std::fs::create_dir_all(d.join("maps")).unwrap();
     write_png(&d.join("maps").join("glow.png"));
     std::fs::write(
@@ -127,8 +139,9 @@ fn obj_reads_uvs_normals_and_mtl_maps() {
     assert!(mesh(&scene, "c").normals.is_empty() && mesh(&scene, "c").has_uvs());
     assert!(mesh(&scene, "d").uvs.is_empty() && mesh(&scene, "d").has_normals());
 
-    // wood.png once (map_Kd of two materials and map_Ks), glow.png clamped.
-    assert_eq!(scene.textures().len(), 2);
+    // wood.png once (map_Kd of two materials and map_Ks), glow.png clamped, the coverage of
+    // alpha.png and the normals of bump.png.
+    assert_eq!(scene.textures().len(), 4);
     let wood = material(&scene, "wood");
     let tex = wood.maps.diffuse.unwrap();
     assert_eq!(scene.textures()[tex.0 as usize].0, "wood.png");
@@ -149,6 +162,17 @@ fn obj_reads_uvs_normals_and_mtl_maps() {
     assert_eq!(scene.texture(e), &expected.clone().with_wrap(Wrap::Clamp));
     assert_eq!(glow.emission, Vec3::ONE);
     assert_eq!(glow.specular, Vec3::splat(0.5));
+    // map_d: a grey map's first channel is the coverage, cut at one half.
+    let alpha = scene.texture(glow.maps.alpha.unwrap());
+    assert_eq!((alpha.texel(0, 0, 0).w, alpha.texel(0, 1, 0).w), (0.0, 1.0));
+    assert!(glow.is_cut_out() && glow.alpha_cutoff == 0.5);
+    // map_Bump: heights h = 0, 64, 128, 192 (/255, linear), repeat wrap; at x = 1 the central
+    // difference is (128 − 0)/255/2, so n ∝ (−0.25098…, 0, 1), stored as n/2 + ½.
+    let bump = scene.texture(glow.maps.normal.unwrap());
+    let dx = 128.0 / 255.0 / 2.0;
+    let n = Vec3::new(-dx, 0.0, 1.0).normalize();
+    let t = bump.texel(0, 1, 0).truncate();
+    assert!((t - (n * 0.5 + Vec3::splat(0.5))).length() < 1e-6, "{t}");
 }
 
 #[test]

@@ -14,12 +14,14 @@ use crate::LoadError;
 const MAX_DIFFUSE: f32 = 0.999;
 
 /// A texture map statement strahl reads: its key, the image file (relative to the MTL file's
-/// folder) and the wrap mode (`-clamp on`: clamp, else repeat).
-#[derive(Clone, Debug, PartialEq, Eq, Hash)]
+/// folder), the wrap mode (`-clamp on`: clamp, else repeat) and the bump multiplier (`-bm`,
+/// default 1).
+#[derive(Clone, Debug, PartialEq)]
 pub(super) struct MapFile {
     pub(super) key: &'static str,
     pub(super) file: PathBuf,
     pub(super) wrap: Wrap,
+    pub(super) bm: f32,
 }
 
 /// The texture maps of an MTL entry that strahl reads.
@@ -31,6 +33,12 @@ pub(super) struct MapFiles {
     pub(super) specular: Option<MapFile>,
     /// `map_Ke`.
     pub(super) emission: Option<MapFile>,
+    /// `map_d`: coverage, for an alpha cut-out.
+    pub(super) alpha: Option<MapFile>,
+    /// `norm`: a tangent-space normal map.
+    pub(super) normal: Option<MapFile>,
+    /// `map_Bump` or `bump`: a height map, made into a normal map.
+    pub(super) bump: Option<MapFile>,
 }
 
 /// The `map_Kd`, `map_Ks` and `map_Ke` statements of MTL entry `m` of file `file` (keys in any
@@ -48,7 +56,7 @@ pub(super) fn map_files(file: &Path, m: &tobj::Material) -> Result<MapFiles, Loa
     let dir = file.parent().unwrap_or(Path::new(""));
     let parse = |key: &'static str, value: Option<String>| -> Result<Option<MapFile>, LoadError> {
         let Some(value) = value else { return Ok(None) };
-        let (name, wrap) = map_statement(&value).map_err(|e| invalid(file, &table, key, e))?;
+        let (name, wrap, bm) = map_statement(&value).map_err(|e| invalid(file, &table, key, e))?;
         let relative = PathBuf::from(&name);
         let mut path = dir.join(&relative);
         // Windows exporters write `dir\\file.png`.
@@ -59,6 +67,7 @@ pub(super) fn map_files(file: &Path, m: &tobj::Material) -> Result<MapFiles, Loa
             key,
             file: path,
             wrap,
+            bm,
         }))
     };
     Ok(MapFiles {
@@ -71,12 +80,24 @@ pub(super) fn map_files(file: &Path, m: &tobj::Material) -> Result<MapFiles, Loa
             m.specular_texture.clone().or_else(|| unknown("map_Ks")),
         )?,
         emission: parse("map_Ke", unknown("map_Ke"))?,
+        alpha: parse(
+            "map_d",
+            m.dissolve_texture.clone().or_else(|| unknown("map_d")),
+        )?,
+        normal: parse("norm", unknown("norm"))?,
+        bump: parse(
+            "map_Bump",
+            m.normal_texture
+                .clone()
+                .or_else(|| unknown("map_Bump"))
+                .or_else(|| unknown("bump")),
+        )?,
     })
 }
 
 /// The file name and wrap mode of a texture map statement's arguments `[options] file` (the
 /// file name may contain spaces).
-fn map_statement(value: &str) -> Result<(String, Wrap), String> {
+fn map_statement(value: &str) -> Result<(String, Wrap, f32), String> {
     fn split(s: &str) -> (&str, &str) {
         let s = s.trim_start();
         let end = s.find(char::is_whitespace).unwrap_or(s.len());
@@ -84,6 +105,7 @@ fn map_statement(value: &str) -> Result<(String, Wrap), String> {
     }
     let mut rest = value.trim();
     let mut wrap = Wrap::Repeat;
+    let mut bm = 1.0;
     while rest.starts_with('-') {
         let (option, mut after) = split(rest);
         let (min, max) = match option {
@@ -105,6 +127,12 @@ fn map_statement(value: &str) -> Result<(String, Wrap), String> {
         if args.len() < min {
             return Err(format!("`{option}` needs {min} argument(s)"));
         }
+        if option == "-bm" {
+            bm = match args[0].parse::<f32>() {
+                Ok(v) if v.is_finite() => v,
+                _ => return Err(format!("`-bm {}`: expected a finite number", args[0])),
+            };
+        }
         if option == "-clamp" {
             wrap = match args[0] {
                 "on" => Wrap::Clamp,
@@ -117,7 +145,7 @@ fn map_statement(value: &str) -> Result<(String, Wrap), String> {
     if rest.is_empty() {
         return Err("no image file after the options".into());
     }
-    Ok((rest.to_string(), wrap))
+    Ok((rest.to_string(), wrap, bm))
 }
 
 /// The material of an MTL entry with the texture maps `maps` (see the [`obj` module
