@@ -417,10 +417,35 @@ impl Texture {
         let (x0, x1) = pair(self.wrap, s0.x as i64, w);
         let (y0, y1) = pair(self.wrap, s0.y as i64, h);
         let (r0, r1) = (y0 * w as usize, y1 * w as usize);
-        let t = &l.texels;
-        let top = t.get(r0 + x0) * (1.0 - f.x) + t.get(r0 + x1) * f.x;
-        let bottom = t.get(r1 + x0) * (1.0 - f.x) + t.get(r1 + x1) * f.x;
-        top * (1.0 - f.y) + bottom * f.y
+        #[inline(always)]
+        fn blend(get: impl Fn(usize) -> Vec4, r: [usize; 2], x: [usize; 2], f: Vec2) -> Vec4 {
+            let top = get(r[0] + x[0]) * (1.0 - f.x) + get(r[0] + x[1]) * f.x;
+            let bottom = get(r[1] + x[0]) * (1.0 - f.x) + get(r[1] + x[1]) * f.x;
+            top * (1.0 - f.y) + bottom * f.y
+        }
+        let (r, x) = ([r0, r1], [x0, x1]);
+        // One match on the storage per lookup, not per texel.
+        match &l.texels {
+            Texels::Float(v) => blend(|i| v[i], r, x, f),
+            Texels::Bytes { data, srgb: true } => {
+                let lut = &*SRGB;
+                blend(
+                    |i| {
+                        let [r, g, b, a] = data[i];
+                        Vec4::new(
+                            lut[usize::from(r)],
+                            lut[usize::from(g)],
+                            lut[usize::from(b)],
+                            f32::from(a) / 255.0,
+                        )
+                    },
+                    r,
+                    x,
+                    f,
+                )
+            }
+            texels => blend(|i| texels.get(i), r, x, f),
+        }
     }
 }
 

@@ -90,22 +90,25 @@ fn split_glb<'a>(path: &Path, bytes: &'a [u8]) -> Result<(&'a [u8], Option<&'a [
             bytes.len()
         )));
     }
+    // The container ends at `length`: a chunk (or its 8-byte header) must lie before it.
+    let bytes = &bytes[..length];
     let mut at = 12;
     let (mut json, mut bin) = (None, None);
     while at < length {
         let (Some(chunk_length), Some(kind)) = (u32_at(bytes, at), bytes.get(at + 4..at + 8))
         else {
-            return Err(truncated(&format!("chunk header at byte {at}")));
+            return Err(truncated(&format!(
+                "the chunk header at byte {at} crosses the end of the container ({length} bytes)"
+            )));
         };
         let start = at + 8;
-        let end = start + chunk_length as usize;
-        if end > length {
+        let Some(data) = bytes.get(start..start.saturating_add(chunk_length as usize)) else {
             return Err(truncated(&format!(
                 "the chunk at byte {at} needs {chunk_length} bytes, {} are left",
                 length - start
             )));
-        }
-        let data = &bytes[start..end];
+        };
+        let end = start + data.len();
         match (kind, json.is_some()) {
             (b"JSON", false) => json = Some(data),
             (_, false) => return Err(syntax(path, "GLB: the first chunk is not JSON".into())),
