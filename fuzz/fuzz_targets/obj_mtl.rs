@@ -2,13 +2,16 @@
 //! `strahl_io_fuzz::MTL_SEPARATOR` into `fuzz.obj` (after a first line `mtllib fuzz.mtl`) and
 //! `fuzz.mtl`, written side by side in a working folder that also holds the repository's test
 //! meshes, MTL files and a few textures. The OBJ is then loaded a second time as the mesh of a
-//! TOML scene (the loader of the `mesh` key, with `normals = "smooth"`).
+//! TOML scene (the loader of the `mesh` key, with `normals = "smooth"`), unless `load_obj`
+//! rejected the OBJ file itself (a syntax error or invalid value there: the mesh loader
+//! parses the OBJ the same way and would reject it too).
 #![no_main]
 
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
 use libfuzzer_sys::fuzz_target;
+use strahl_io::LoadError;
 
 static DIR: OnceLock<PathBuf> = OnceLock::new();
 
@@ -38,6 +41,11 @@ fuzz_target!(|data: &[u8]| {
     let obj_path = dir.join("fuzz.obj");
     strahl_io_fuzz::write(&obj_path, &text);
     strahl_io_fuzz::write(&dir.join("fuzz.mtl"), mtl);
-    let _ = strahl_io::load_obj(&obj_path);
-    let _ = strahl_io::parse_toml(SCENE, dir.join("scene.toml"));
+    let obj_rejected = match strahl_io::load_obj(&obj_path) {
+        Err(e @ (LoadError::Syntax { .. } | LoadError::Invalid { .. })) => e.path() == obj_path,
+        _ => false,
+    };
+    if !obj_rejected {
+        let _ = strahl_io::parse_toml(SCENE, dir.join("scene.toml"));
+    }
 });
