@@ -21,8 +21,10 @@
 //! image of more than [`MAX_TEXELS`] texels (2²⁶, e.g. 8192 × 8192) is a
 //! [`LoadError::Limits`] error, whatever its header claims (a 100 000 × 100 000 PNG of a few
 //! bytes is refused without allocating), and the decoder's own allocations are bounded by the
-//! 16-bit RGBA image of that many texels. Files are read with the size limit of every other
-//! file ([`crate::MAX_FILE_BYTES`]).
+//! 16-bit RGBA image of that many texels. A JPEG too short to hold one bit for each 8×8 block
+//! of the size its header declares is truncated: a [`LoadError::Syntax`] error, also before
+//! any pixel is decoded (the decoder would fill the missing blocks with grey). Files are read
+//! with the size limit of every other file ([`crate::MAX_FILE_BYTES`]).
 //!
 //! ```
 //! # let dir = std::env::temp_dir().join(format!("strahl-doc-texture-{}", std::process::id()));
@@ -148,7 +150,8 @@ pub(crate) fn decode(
     let reader = ImageReader::new(Cursor::new(bytes))
         .with_guessed_format()
         .map_err(|e| syntax(format!("cannot read the image: {e}")))?;
-    match reader.format() {
+    let format = reader.format();
+    match format {
         Some(ImageFormat::Png | ImageFormat::Jpeg) => {}
         Some(other) => {
             return Err(LoadError::Unsupported {
@@ -176,6 +179,16 @@ pub(crate) fn decode(
             value: texels,
             limit: MAX_TEXELS as u64,
         });
+    }
+    if format == Some(ImageFormat::Jpeg) {
+        let need = jpeg_min_bytes(width, height);
+        if (bytes.len() as u64) < need {
+            return Err(syntax(format!(
+                "truncated JPEG: a {width}×{height} image needs at least {need} bytes \
+                 (one bit for each of its 8×8 blocks), the data has {}",
+                bytes.len()
+            )));
+        }
     }
     // PNG's 16-bit images (and anything wider) keep their precision.
     let wide = !matches!(
@@ -211,6 +224,18 @@ pub(crate) fn decode(
         };
         build(width, height, rgba.as_raw()).map_err(scene)
     }
+}
+
+/// The fewest bytes a JPEG of `width × height` pixels can have: its entropy-coded data gives
+/// every 8×8 block of the first component at least one bit (a Huffman code has at least one
+/// bit: a baseline block codes its DC difference and an end-of-block, a progressive file's
+/// first DC scan codes each block's DC), so a file shorter than `⌈⌈w/8⌉·⌈h/8⌉ / 8⌉` bytes is
+/// truncated. The decoder would fill the missing blocks with grey and spend time and memory
+/// on the size the header claims (a 400-byte file declaring 8192 × 8192 pixels decoded to a
+/// 1 GiB texture); such a file is refused before any pixel is decoded.
+fn jpeg_min_bytes(width: u32, height: u32) -> u64 {
+    let blocks = u64::from(width).div_ceil(8) * u64::from(height).div_ceil(8);
+    blocks.div_ceil(8)
 }
 
 /// The decoder's limits: each side at most [`MAX_TEXELS`] (the texel count is checked on the

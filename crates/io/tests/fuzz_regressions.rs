@@ -28,3 +28,26 @@ fn glb_chunk_header_past_the_container_length() {
         "{e}"
     );
 }
+
+/// A 411-byte JPEG whose frame header declares 8192 × 8192 grey pixels: the decoder filled
+/// the missing blocks and the loader built a 1 GiB mip-mapped texture (over 10 s and 2 GiB in
+/// the fuzzing build). The `texture_png_jpeg` target found the input with 255 × 55 561 pixels
+/// (7.5 s, 530 MB); this is it with the largest size [`MAX_TEXELS`] allows. A JPEG needs a
+/// bit per 8×8 block: this one is refused as truncated before any pixel is decoded
+/// (`crates/io/src/texture.rs`).
+///
+/// [`MAX_TEXELS`]: strahl_scene::MAX_TEXELS
+#[test]
+fn tiny_jpeg_declaring_a_huge_image_is_truncated() {
+    let bytes = std::fs::read(data("jpeg_8192x8192_truncated.jpg")).unwrap();
+    assert_eq!(bytes.len(), 411);
+    let e = strahl_io::texture::decode_texture(&bytes, "tiny.jpg", true).unwrap_err();
+    assert!(matches!(e, LoadError::Syntax { .. }), "{e}");
+    assert!(
+        e.to_string().contains(
+            "truncated JPEG: a 8192×8192 image needs at least 131072 bytes (one bit for each of \
+             its 8×8 blocks), the data has 411"
+        ),
+        "{e}"
+    );
+}
