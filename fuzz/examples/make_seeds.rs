@@ -139,7 +139,11 @@ fn name_of(path: &Path) -> String {
         .and_then(|p| p.file_name())
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_default();
-    let name = path.file_name().unwrap().to_string_lossy().replace(' ', "_");
+    let name = path
+        .file_name()
+        .unwrap()
+        .to_string_lossy()
+        .replace(' ', "_");
     format!("{parent}_{name}")
 }
 
@@ -202,12 +206,13 @@ fn glb(json: &[u8], bin: Option<&[u8]>) -> Vec<u8> {
 }
 
 /// A unit quad with texture coordinates and a normal (no face: the seeds add theirs).
-const QUAD_OBJ: &str = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n";
+const QUAD_OBJ: &str =
+    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvn 0 0 1\n";
 
 /// A material with every texture map strahl reads (the files are in the working folder).
 const TEXTURED_MTL: &str = "newmtl t\nKd 0.5 0.5 0.5\nKs 0.2 0.2 0.2\nNs 10\nKe 0 0 0\n\
 illum 2\nNi 1.5\nd 1\nmap_Kd -clamp on -s 1 1 1 tex.png\nmap_Ks -o 0 0 grey.png\n\
-map_Ke -bm 1 tex.jpg\nmap_Bump bump.png\n";
+map_Ke -bm 1 tex.jpg\nmap_Bump -bm 0.5 grey.png\nnorm tex.png\nmap_d -imfchan m grey.png\n";
 
 /// A TOML scene with every key of the format.
 const EVERY_KEY: &str = r#"
@@ -267,6 +272,10 @@ intensity = [10, 10, 10]
 [render]
 background = [0.1, 0.1, 0.1]
 ambient = [0.05, 0.05, 0.05]
+
+[environment]
+image = "sky.exr"
+scale = [1, 0.5, 2]
 "#;
 
 /// PNGs of every colour type the encoder writes and JPEGs (colour and grey).
@@ -377,13 +386,8 @@ fn exrs() -> Vec<(String, Vec<u8>)> {
     let (w, h) = (9usize, 7usize);
     let value = |i: usize, c: usize| (i * 7 + c * 3) as f32 * 0.125 - 1.0;
     let f32s = |c: usize| x::FlatSamples::F32((0..w * h).map(|i| value(i, c)).collect());
-    let f16s = |c: usize| {
-        x::FlatSamples::F16(
-            (0..w * h)
-                .map(|i| x::f16::from_f32(value(i, c)))
-                .collect(),
-        )
-    };
+    let f16s =
+        |c: usize| x::FlatSamples::F16((0..w * h).map(|i| x::f16::from_f32(value(i, c))).collect());
     let channels = |names: &[&str], half: bool| {
         x::AnyChannels::sort(
             names

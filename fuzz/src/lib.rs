@@ -28,8 +28,9 @@ pub const MTL_SEPARATOR: &[u8] = b"\n#--mtl--\n";
 
 /// The working folder of fuzz target `target` in this process, created on first use:
 /// `strahl-fuzz-TARGET-PID` in the system's temporary folder, holding copies of the
-/// repository's test meshes and MTL files, and the textures `tex.png` (2 × 2 RGBA), `grey.png`
-/// (16-bit grey), `tex.jpg` (4 × 4) and `bad.png` (not an image).
+/// repository's test meshes and MTL files, the textures `tex.png` (2 × 2 RGBA), `grey.png`
+/// (16-bit grey), `tex.jpg` (4 × 4), `bad.png` (not an image) and `sky.exr`, and the files
+/// of [`gltf_files`].
 pub fn workdir(target: &str) -> PathBuf {
     let dir = std::env::temp_dir().join(format!("strahl-fuzz-{target}-{}", std::process::id()));
     std::fs::create_dir_all(&dir).expect("create the working folder");
@@ -62,9 +63,8 @@ pub fn workdir(target: &str) -> PathBuf {
 /// the reference buffer of `crates/io/tests/gltf_fixtures` (a triangle, its `u16` indices, two
 /// triangles: 116 bytes) as `the data.bin` and `buf.bin`, and images under their names.
 pub fn gltf_files() -> Vec<(&'static str, Vec<u8>)> {
-    let floats = |v: &[[f32; 3]]| -> Vec<u8> {
-        v.iter().flatten().flat_map(|f| f.to_le_bytes()).collect()
-    };
+    let floats =
+        |v: &[[f32; 3]]| -> Vec<u8> { v.iter().flatten().flat_map(|f| f.to_le_bytes()).collect() };
     let mut buffer = floats(&[[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]);
     for i in [0u16, 1, 2] {
         buffer.extend(i.to_le_bytes());
@@ -90,7 +90,8 @@ pub fn gltf_files() -> Vec<(&'static str, Vec<u8>)> {
     ]
 }
 
-/// The fixture textures of [`workdir`].
+/// The fixture textures of [`workdir`]: `tex.png`, `grey.png`, `tex.jpg`, `bad.png`, and the
+/// environment map `sky.exr` (4 × 2, RGB f32).
 pub fn textures() -> Vec<(&'static str, Vec<u8>)> {
     use image::{DynamicImage, ImageBuffer, ImageFormat, Luma, Rgb, Rgba};
     let encode = |image: DynamicImage, format: ImageFormat| {
@@ -100,15 +101,40 @@ pub fn textures() -> Vec<(&'static str, Vec<u8>)> {
             .expect("encode a texture");
         bytes
     };
-    let rgba = ImageBuffer::from_fn(2, 2, |x, y| Rgba([(x * 255) as u8, (y * 255) as u8, 64, 200]));
+    let rgba = ImageBuffer::from_fn(2, 2, |x, y| {
+        Rgba([(x * 255) as u8, (y * 255) as u8, 64, 200])
+    });
     let grey = ImageBuffer::from_fn(3, 1, |x, _| Luma([(x * 30000) as u16]));
     let rgb = ImageBuffer::from_fn(4, 4, |x, y| Rgb([(x * 60) as u8, (y * 60) as u8, 128]));
     vec![
-        ("tex.png", encode(DynamicImage::ImageRgba8(rgba), ImageFormat::Png)),
-        ("grey.png", encode(DynamicImage::ImageLuma16(grey), ImageFormat::Png)),
-        ("tex.jpg", encode(DynamicImage::ImageRgb8(rgb), ImageFormat::Jpeg)),
+        (
+            "tex.png",
+            encode(DynamicImage::ImageRgba8(rgba), ImageFormat::Png),
+        ),
+        (
+            "grey.png",
+            encode(DynamicImage::ImageLuma16(grey), ImageFormat::Png),
+        ),
+        (
+            "tex.jpg",
+            encode(DynamicImage::ImageRgb8(rgb), ImageFormat::Jpeg),
+        ),
         ("bad.png", b"\x89PNG\r\n\x1a\n not really".to_vec()),
+        ("sky.exr", sky()),
     ]
+}
+
+/// A 4 × 2 EXR environment map, written by strahl.
+fn sky() -> Vec<u8> {
+    let pixels = (0..8)
+        .map(|i| glam::Vec3::new(0.25 * i as f32, 0.5, 1.0))
+        .collect();
+    let image = strahl_scene::Image::from_pixels(4, 2, pixels);
+    let path = std::env::temp_dir().join(format!("strahl-fuzz-sky-{}.exr", std::process::id()));
+    strahl_io::image::write_exr(&path, &image).expect("write sky.exr");
+    let bytes = std::fs::read(&path).expect("read sky.exr");
+    let _ = std::fs::remove_file(&path);
+    bytes
 }
 
 /// Splits `data` at the first [`MTL_SEPARATOR`]: (OBJ part, MTL part); without one, all of it

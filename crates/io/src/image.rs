@@ -20,10 +20,12 @@
 use std::io::Cursor;
 use std::path::{Path, PathBuf};
 
-use exr::prelude::{self as x, ReadChannels as _, ReadLayers as _, WritableImage as _};
-use glam::Vec3;
+use exr::prelude::{self as x, WritableImage as _};
 use strahl_scene::Image;
 use thiserror::Error;
+
+mod blocks;
+use blocks::read_blocks;
 
 /// What went wrong reading or writing an image file, arranged by who is at fault.
 #[derive(Debug, Error)]
@@ -137,13 +139,25 @@ pub fn write_exr(path: impl AsRef<Path>, image: &Image) -> Result<(), ImageError
     std::fs::write(path, bytes).map_err(|e| io_error(path, e))
 }
 
+/// The largest ratio of an EXR file's pixel bytes (as its channels' sample types give them) to
+/// the file's size that [`read_exr`] accepts. No compression the `exr` crate reads comes near
+/// it: deflate (ZIP, ZIPS, PXR24, and the DC data of DWA) reaches at most 1032 : 1 on what it
+/// stores (PXR24 stores an f32 sample in 3 bytes, so 1376 : 1 on the pixels), PIZ's Huffman
+/// codes with run lengths about 410 : 1, RLE 64 : 1, B44A 32 : 3, none 1 : 1. A 16 384 ×
+/// 16 384 RGB image (the largest, [`strahl_scene::MAX_PIXELS`]) needs a file of at least
+/// 768 KiB in f32 and 384 KiB in f16.
+const MAX_EXR_RATIO: u64 = 4096;
+
 /// Reads an OpenEXR file of one layer with channels R, G, B and optionally A (ignored), each
 /// `f32` or `f16`, at full resolution; pixel (0, 0) is the top-left pixel of the data window.
 ///
 /// # Errors
 ///
 /// [`ImageError::Io`] if the file cannot be read, [`ImageError::Decoding`] if it is not a
-/// valid OpenEXR file, [`ImageError::Unsupported`] for other layouts (other channels, `u32`
+/// valid OpenEXR file (among others: a header that declares more pixel bytes than 4096 times
+/// the file's size, more than any compression holds, refused before the image is allocated;
+/// a pixel block at another resolution level than its place in the offset table, outside the
+/// image, overlapping another or missing), [`ImageError::Unsupported`] for other layouts (other channels, `u32`
 /// samples, subsampling, several layers, deep data), [`ImageError::Limits`] for a size above
 /// [`strahl_scene::MAX_PIXELS`].
 pub fn read_exr(path: impl AsRef<Path>) -> Result<Image, ImageError> {
@@ -196,42 +210,29 @@ pub fn read_exr(path: impl AsRef<Path>) -> Result<Image, ImageError> {
         u32::try_from(w).map_err(|_| limits())?,
         u32::try_from(h).map_err(|_| limits())?,
     );
-    let mut image = Image::try_new(width, height).map_err(|_| limits())?;
-
-    let decoded = x::read()
-        .no_deep_data()
-        .largest_resolution_level()
-        .all_channels()
-        .first_valid_layer()
-        .all_attributes()
-        .from_buffered(Cursor::new(&bytes))
-        .map_err(|e| exr_read_error(path, e))?;
-    let layer = &decoded.layer_data;
-    let channel = |name: &str| -> Result<Vec<f32>, ImageError> {
-        let c = layer
-            .channel_data
-            .list
-            .iter()
-            .find(|c| c.name.to_string() == name)
-            .ok_or_else(|| unsupported(format!("no channel {name}")))?;
-        let values: Vec<f32> = match &c.sample_data {
-            x::FlatSamples::F32(v) => v.clone(),
-            x::FlatSamples::F16(v) => v.iter().map(|h| h.to_f32()).collect(),
-            x::FlatSamples::U32(_) => return Err(unsupported(format!("channel {name} is u32"))),
-        };
-        if values.len() == image.pixels().len() {
-            Ok(values)
-        } else {
-            Err(ImageError::Decoding {
-                path: path.to_path_buf(),
-                message: format!("channel {name} has {} samples", values.len()),
-            })
-        }
-    };
-    let (r, g, b) = (channel("R")?, channel("G")?, channel("B")?);
-    for (i, p) in image.pixels_mut().iter_mut().enumerate() {
-        *p = Vec3::new(r[i], g[i], b[i]);
+    let pixels = u64::from(width) * u64::from(height);
+    if pixels == 0 || pixels > strahl_scene::MAX_PIXELS {
+        return Err(limits());
     }
+    // A header may declare a size its file cannot hold: refuse it before allocating the
+    // image (a 190-byte file declared 2.8 GB of pixels).
+    let pixel_bytes = pixels.saturating_mul(header.channels.bytes_per_pixel as u64);
+    let most = (bytes.len() as u64).saturating_mul(MAX_EXR_RATIO);
+    if pixel_bytes > most {
+        return Err(ImageError::Decoding {
+            path: path.to_path_buf(),
+            message: format!(
+                "the header declares {w}×{h} pixels of {} bytes, {pixel_bytes} bytes in all: \
+                 more than the file's {} bytes can hold (at most {MAX_EXR_RATIO} : 1 compressed)",
+                header.channels.bytes_per_pixel,
+                bytes.len()
+            ),
+        });
+    }
+    let mut image = Image::try_new(width, height).map_err(|_| limits())?;
+    let reader =
+        exr::block::read(Cursor::new(&bytes), false).map_err(|e| exr_read_error(path, e))?;
+    read_blocks(path, reader, &mut image)?;
     Ok(image)
 }
 
@@ -310,6 +311,7 @@ pub fn write_png(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use glam::Vec3;
 
     /// A path in the system's temporary directory, unique to this process and test.
     fn temp(name: &str) -> PathBuf {

@@ -51,3 +51,50 @@ fn tiny_jpeg_declaring_a_huge_image_is_truncated() {
         "{e}"
     );
 }
+
+/// A 190-byte EXR whose data window declares 33 554 441 × 7 pixels of R, G, B in f16 (within
+/// [`MAX_PIXELS`]): the reader allocated the 2.8 GB image (12 bytes a pixel) before decoding a
+/// pixel (`exr` target). A header declaring more pixel bytes than 4096 times the file's size (more than
+/// any compression holds) is refused before anything is allocated (`crates/io/src/image.rs`).
+///
+/// [`MAX_PIXELS`]: strahl_scene::MAX_PIXELS
+#[test]
+fn exr_header_declaring_more_than_the_file_holds() {
+    let path = data("exr_declares_2_8_gb.exr");
+    let e = strahl_io::image::read_exr(&path).unwrap_err();
+    assert!(
+        matches!(e, strahl_io::image::ImageError::Decoding { .. }),
+        "{e}"
+    );
+    let message = e.to_string();
+    assert!(message.contains(&path.display().to_string()), "{message}");
+    assert!(
+        message.contains(
+            "the header declares 33554441×7 pixels of 6 bytes, 1409286522 bytes in all: more \
+             than the file's 190 bytes can hold"
+        ),
+        "{message}"
+    );
+}
+
+/// A tiled 9 × 7 EXR of one resolution level, one of whose chunks says it holds a tile of
+/// level (10, 0): the exr crate's whole-image reader selected the chunk by its place in the
+/// offset table (level 0) and then asserted on the level in the chunk's own header (a debug
+/// assertion, so a panic in debug and test builds; `exr` target). The reader now decodes the
+/// blocks itself and refuses a block at another level, outside the image, overlapping another, or
+/// missing (`crates/io/src/image.rs`).
+#[test]
+fn exr_chunk_at_a_level_the_image_does_not_have() {
+    let path = data("exr_tile_at_level_10.exr");
+    let e = strahl_io::image::read_exr(&path).unwrap_err();
+    assert!(
+        matches!(e, strahl_io::image::ImageError::Decoding { .. }),
+        "{e}"
+    );
+    assert!(
+        e.to_string().contains(
+            "a block of resolution level Vec2(10, 0) where the offset table has level (0, 0)"
+        ),
+        "{e}"
+    );
+}
