@@ -50,11 +50,34 @@
 //! `uvs` follow glTF's convention: u runs left to right and v top to bottom across the image
 //! ([`crate::Texture::lookup`]); the OBJ loader flips OBJ's upward v. Colours are linear RGBA
 //! and multiply the material's base colour, as glTF's `COLOR_0` does.
+//!
+//! # Tangents
+//!
+//! A normal map's texel is a direction in the frame (t, b, n) of the tangent t (along
+//! increasing u), the bitangent `b = w (n × t)` (up in the image) and the shading normal n
+//! ([`Mesh::mapped_normal`]). Files may bring tangents (glTF `TANGENT`); where they do not,
+//! [`Mesh::with_generated_tangents`] computes MikkTSpace's (Mikkelsen, "Simulation of
+//! Wrinkled Surfaces Revisited", 2008), the frame normal maps are baked in. Per face with uv
+//! edges Δt₁, Δt₂ and position edges d₁, d₂, `Oₛ = Δt₂ᵥ d₁ − Δt₁ᵥ d₂` (∂p/∂u up to scale) and
+//! the orientation sign (Δt₁ × Δt₂); at each vertex, the faces around it that share edges and
+//! agree in orientation sum their `Oₛ` projected onto the plane ⟂ n, each weighted by its
+//! angle at the vertex, normalised:
+//!
+//! ```text
+//! t = normalize(Σ_f α_f · normalize(Oₛ,f − (n · Oₛ,f) n)),   w = ±1 (the orientation)
+//! ```
+//!
+//! As in the reference implementation, corners of equal position, normal and uv are one
+//! vertex, faces without defined derivatives join whatever fan reaches them, and faces with two
+//! equal positions copy their vertices' tangents; `crates/scene/tests/mikktspace.rs` checks
+//! every corner against the reference's own output (`tools/mikktspace-reference`).
 
 use std::collections::HashMap;
 
 use glam::{Affine3A, Vec2, Vec3, Vec4};
 use strahl_geometry::Triangle;
+
+mod mikktspace;
 
 use crate::SceneError;
 use crate::error::finite3;
@@ -138,53 +161,63 @@ impl Mesh {
         Self { tangents, ..self }
     }
 
-    /// The same mesh with tangents made from its positions, normals and texture coordinates
-    /// where it has none: per face the tangent `∂p/∂u` and bitangent `−∂p/∂v` of its uv
-    /// parametrisation (Lengyel, "Computing Tangent Space Basis Vectors for an Arbitrary
-    /// Mesh", 2001), summed at each vertex, made orthogonal to the vertex normal
-    /// (Gram–Schmidt) and given the handedness of the summed bitangent. This is not
-    /// MikkTSpace (which glTF recommends): on a mesh whose uv layout mirrors or shears,
-    /// normal maps baked with MikkTSpace may differ along seams. Without normals or texture
+    /// The same mesh with MikkTSpace tangents (see the [module docs](self#tangents)) where it has
+    /// none, as glTF prescribes for a normal map whose file brings no `TANGENT`. They are
+    /// computed on the texture coordinates `(u, 1 − v)`, a modelling tool's upward v, as
+    /// Blender's glTF exporter computes the tangents it writes, so that the bitangent
+    /// `w (n × t)` points up in the image, glTF's convention for normal maps. A vertex whose
+    /// faces get different tangents (where the uv layout mirrors, or a fan's faces disagree in
+    /// orientation) is split into one vertex per tangent. Without normals or texture
     /// coordinates, or with tangents already, the mesh is returned as it is.
+    ///
+    /// ```
+    /// use strahl_scene::Mesh;
+    /// use glam::{Vec2, Vec3, Vec4};
+    ///
+    /// // A quad in the xy plane facing +z, its image upright (v down, y up).
+    /// let quad = Mesh::new(vec![Vec3::ZERO, Vec3::X, Vec3::ONE.with_z(0.0), Vec3::Y], vec![[0, 1, 2], [0, 2, 3]])
+    ///     .with_normals(vec![Vec3::Z; 4])
+    ///     .with_uvs(vec![Vec2::Y, Vec2::ONE, Vec2::X, Vec2::ZERO])
+    ///     .with_generated_tangents();
+    /// assert!(quad.tangents.iter().all(|&t| t == Vec4::new(1.0, 0.0, 0.0, 1.0)));
+    /// ```
     #[must_use]
-    pub fn with_generated_tangents(self) -> Self {
+    pub fn with_generated_tangents(mut self) -> Self {
         if !self.tangents.is_empty() || self.normals.is_empty() || self.uvs.is_empty() {
             return self;
         }
-        let n = self.positions.len();
-        let (mut t, mut b) = (vec![Vec3::ZERO; n], vec![Vec3::ZERO; n]);
-        for face in &self.indices {
-            let [i, j, k] = face.map(|v| v as usize);
-            let (e1, e2) = (
-                self.positions[j] - self.positions[i],
-                self.positions[k] - self.positions[i],
-            );
-            let (d1, d2) = (self.uvs[j] - self.uvs[i], self.uvs[k] - self.uvs[i]);
-            let det = d1.perp_dot(d2);
-            if det == 0.0 || !det.is_finite() {
-                continue;
-            }
-            // e = ∂p/∂u du + ∂p/∂v dv for both edges, solved for the two derivatives.
-            let dpdu = (e1 * d2.y - e2 * d1.y) / det;
-            let dpdv = (e2 * d1.x - e1 * d2.x) / det;
-            for v in [i, j, k] {
-                t[v] += dpdu;
-                b[v] -= dpdv;
+        let up: Vec<Vec2> = self.uvs.iter().map(|t| Vec2::new(t.x, 1.0 - t.y)).collect();
+        let corners =
+            mikktspace::corner_tangents(&self.positions, &self.normals, &up, &self.indices);
+        let bits = |t: Vec4| t.to_array().map(f32::to_bits);
+        let mut tangents: Vec<Option<Vec4>> = vec![None; self.positions.len()];
+        let mut split: HashMap<(u32, [u32; 4]), u32> = HashMap::new();
+        for (face, corner) in self.indices.iter_mut().zip(&corners) {
+            for (v, &t) in face.iter_mut().zip(corner) {
+                match tangents[*v as usize] {
+                    None => tangents[*v as usize] = Some(t),
+                    Some(first) if bits(first) == bits(t) => {}
+                    Some(_) => {
+                        let i = *v as usize;
+                        *v = *split.entry((*v, bits(t))).or_insert_with(|| {
+                            self.positions.push(self.positions[i]);
+                            self.normals.push(self.normals[i]);
+                            self.uvs.push(self.uvs[i]);
+                            if !self.colors.is_empty() {
+                                self.colors.push(self.colors[i]);
+                            }
+                            tangents.push(Some(t));
+                            self.positions.len() as u32 - 1
+                        });
+                    }
+                }
             }
         }
-        let tangents = (0..n)
-            .map(|v| {
-                let nv = self.normals[v];
-                let tv = (t[v] - nv * nv.dot(t[v])).normalize_or_zero();
-                let w = if nv.cross(tv).dot(b[v]) < 0.0 {
-                    -1.0
-                } else {
-                    1.0
-                };
-                tv.extend(w)
-            })
+        self.tangents = tangents
+            .into_iter()
+            .map(|t| t.unwrap_or(Vec4::new(1.0, 0.0, 0.0, 1.0)))
             .collect();
-        Self { tangents, ..self }
+        self
     }
 
     /// The unit shading normal at barycentrics `b` of `face` bent by the tangent-space normal
