@@ -11,29 +11,36 @@
 //! and the variance of the mean s² / n, the per-pixel standard error squared that the z-test of
 //! [`crate::Comparison::z_test`] compares renders with (after Mitsuba 3's render tests).
 //!
-//! # Why the sums are `f64`
+//! # Why the sums are fixed-point integers
 //!
-//! Samples and means are `f32` (`Vec3`), but the two sums are kept in `f64`, as pbrt-v4's
-//! `RGBFilm` keeps `double rgbSum[3]`. The square of an `f32` is exact in `f64` (24 + 24 bits of
-//! significand ≤ 53), so each term of Σx² enters without rounding, and the only rounding is that
-//! of the additions: relative error about n · 2⁻⁵³ instead of n · 2⁻²⁴. That matters for the
-//! variance, whose formula subtracts two nearly equal numbers: with relative spread σ/μ the
-//! cancellation magnifies the sums' relative error by (μ/σ)². For 10 000 samples of 1 ± 10⁻³,
-//! `f32` sums give a variance that is wrong by well over 100 % (it may even come out negative),
-//! `f64` sums one within 10⁻⁴ (the test `f64_sums_keep_the_variance_accurate` shows both).
-//! Welford's update would be stable in `f32` too, but merging its states is not a plain
-//! addition, and plain additions are what makes tile merging exact (below). The cost is
-//! 52 bytes per pixel instead of 28.
+//! Samples and means are `f32` (`Vec3`), but the sums are integers: a sample x enters Σx as
+//! round(x · 2³²) (an `i128`) and Σx² as round(x² · 2³²) (a `u128`; x² is exact in `f64`), per
+//! channel ([`PixelSums`]). Integer addition is exact and associative, so a pixel's sums are
+//! the same bits whatever order and grouping its samples were added in: tiles merged in any
+//! order, and films rendered as separate parts of the same samples (on other machines, say)
+//! and added, equal the film of one process, bit for bit. Floating-point sums cannot do that:
+//! (a + b) + c and a + (b + c) differ in their last bits.
+//!
+//! - **Precision:** each sample is rounded by at most 2⁻³³ ≈ 1.2 · 10⁻¹⁰ in Σx and in Σx², far
+//!   below the noise of any estimate (and below an `f32`'s own rounding for |x| ≥ 2⁻⁹). The
+//!   sums are exact beyond that, so the variance's cancellation (Σx² and (Σx)²/n nearly equal)
+//!   magnifies only the one rounding of converting them to `f64`: relative error about
+//!   2⁻⁵³ (μ/σ)², where `f64` sums have n times that and `f32` sums are useless (the test
+//!   `fixed_point_sums_keep_the_variance_accurate` shows both).
+//! - **Range:** |x| < 2³² ([`SAMPLE_LIMIT`], about 4.3 · 10⁹) and n < 2³², so the sums
+//!   cannot overflow. A NaN sample makes its pixel's channel NaN, and a sample beyond the
+//!   limit or infinite makes it ±∞ (NaN if both signs came in), which the error metrics then
+//!   report rather than hide.
+//! - **Cost:** 112 bytes per pixel (pbrt-v4's `RGBFilm` keeps `double` sums, 52 bytes here
+//!   before), and a rounding per sample and channel.
 //!
 //! # Tiles
 //!
 //! [`Film::tiles`] cuts the film into [`TileRect`]s, row-major from the top-left, the last
 //! column and row clipped; a renderer fills one [`FilmTile`] per rectangle (each on its own
 //! thread, say) and [`Film::merge`]s it. Merging adds the tile's accumulators to the film's.
-//! When the tiles partition the film, every film pixel receives exactly one tile's sums, and
-//! `0 + s = s` exactly in IEEE arithmetic, so the film's accumulators are bit-identical to
-//! adding the same samples to the film directly in the same per-pixel order, whatever order
-//! the tiles are merged in.
+//! Integer sums make the film's accumulators bit-identical to adding the same samples to the
+//! film directly, whatever order the tiles are merged in (and whether or not they overlap).
 //!
 //! Conventions: pixel (0, 0) is the top-left pixel, x goes right and y goes down; images are
 //! stored row-major, top row first.
@@ -63,58 +70,35 @@ use glam::{DVec3, Vec3};
 
 use crate::image::{Image, SizeError, pixel_count};
 
-/// The per-pixel sums Σx, Σx² (in `f64`, see the [module docs](self)) and the sample counts n.
+mod sums;
+pub use sums::{PixelSums, SAMPLE_LIMIT};
+
+/// The per-pixel accumulators of a film or tile.
 #[derive(Clone, Debug, PartialEq)]
-struct Sums {
-    sum: Vec<DVec3>,
-    sum_sq: Vec<DVec3>,
-    count: Vec<u32>,
-}
+struct Sums(Vec<PixelSums>);
 
 impl Sums {
     fn zeros(n: usize) -> Self {
-        Self {
-            sum: vec![DVec3::ZERO; n],
-            sum_sq: vec![DVec3::ZERO; n],
-            count: vec![0; n],
-        }
+        Self(vec![PixelSums::default(); n])
     }
 
     #[inline]
     fn add(&mut self, i: usize, radiance: Vec3) {
-        let x = radiance.as_dvec3();
-        self.sum[i] += x;
-        self.sum_sq[i] += x * x;
-        self.count[i] = self.count[i]
-            .checked_add(1)
-            .expect("more than u32::MAX samples in one pixel");
+        self.0[i].add_sample(radiance);
     }
 
     /// Adds pixel `j` of `other` to pixel `i` of `self`.
     #[inline]
     fn add_from(&mut self, i: usize, other: &Self, j: usize) {
-        self.sum[i] += other.sum[j];
-        self.sum_sq[i] += other.sum_sq[j];
-        self.count[i] = self.count[i]
-            .checked_add(other.count[j])
-            .expect("more than u32::MAX samples in one pixel");
+        self.0[i].add(&other.0[j]);
     }
 
     fn mean(&self, i: usize) -> Vec3 {
-        match self.count[i] {
-            0 => Vec3::ZERO,
-            n => (self.sum[i] / f64::from(n)).as_vec3(),
-        }
+        self.0[i].mean()
     }
 
     fn variance(&self, i: usize) -> DVec3 {
-        let n = self.count[i];
-        if n < 2 {
-            return DVec3::ZERO;
-        }
-        let n = f64::from(n);
-        let s = self.sum[i];
-        ((self.sum_sq[i] - s * s / n) / (n - 1.0)).max(DVec3::ZERO)
+        self.0[i].variance()
     }
 }
 
@@ -231,9 +215,9 @@ impl FilmTile {
 }
 
 /// A film of `width × height` pixels accumulating linear RGB radiance samples: per pixel and
-/// channel Σx and Σx² (in `f64`, see the [module docs](self)) and the sample count n.
+/// channel Σx and Σx² (in fixed point, see the [module docs](self)) and the sample count n.
 ///
-/// Samples are accumulated as given: a NaN or infinite sample makes its pixel's mean NaN or
+/// A NaN sample makes its pixel's mean NaN, an infinite one (or one beyond [`SAMPLE_LIMIT`])
 /// infinite, which the error metrics then report rather than hide.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Film {
@@ -315,7 +299,7 @@ impl Film {
     /// If (x, y) lies outside the film.
     #[must_use]
     pub fn samples(&self, x: u32, y: u32) -> u32 {
-        self.sums.count[self.index(x, y)]
+        self.sums.0[self.index(x, y)].count
     }
 
     /// The unbiased sample variance of pixel (x, y)'s samples, per channel:
@@ -339,7 +323,7 @@ impl Film {
     #[must_use]
     pub fn variance_of_mean(&self, x: u32, y: u32) -> Vec3 {
         let i = self.index(x, y);
-        (self.sums.variance(i) / f64::from(self.sums.count[i].max(1))).as_vec3()
+        (self.sums.variance(i) / f64::from(self.sums.0[i].count.max(1))).as_vec3()
     }
 
     /// The rectangles of at most `tile_size × tile_size` pixels that partition the film,
@@ -393,8 +377,8 @@ impl Film {
         }
     }
 
-    /// Adds another film's accumulators pixel by pixel, as if its samples had been added to
-    /// this film (equal up to the rounding of the `f64` additions, which reassociate the sums).
+    /// Adds another film's accumulators pixel by pixel: exactly as if its samples had been
+    /// added to this film, in any order (see the [module docs](self)).
     ///
     /// # Panics
     ///
@@ -408,9 +392,45 @@ impl Film {
             self.width,
             self.height
         );
-        for i in 0..self.sums.count.len() {
+        for i in 0..self.sums.0.len() {
             self.sums.add_from(i, &other.sums, i);
         }
+    }
+
+    /// Every pixel's accumulators, row-major from the top-left: what a partial film stores.
+    #[must_use]
+    pub fn pixel_sums(&self) -> &[PixelSums] {
+        &self.sums.0
+    }
+
+    /// The film of `width × height` pixels holding `sums` (row-major from the top-left), as
+    /// [`Film::pixel_sums`] gives them.
+    ///
+    /// # Errors
+    ///
+    /// [`SizeError`] if the width or height is zero or width · height exceeds
+    /// [`MAX_PIXELS`](crate::MAX_PIXELS).
+    ///
+    /// # Panics
+    ///
+    /// If `sums` does not hold width · height pixels.
+    pub fn from_pixel_sums(
+        width: u32,
+        height: u32,
+        sums: Vec<PixelSums>,
+    ) -> Result<Self, SizeError> {
+        let n = pixel_count(width, height)?;
+        assert_eq!(
+            sums.len(),
+            n,
+            "Film::from_pixel_sums: {} pixels for a {width}×{height} film",
+            sums.len()
+        );
+        Ok(Self {
+            width,
+            height,
+            sums: Sums(sums),
+        })
     }
 
     /// The image of the pixel means (zero where a pixel has no samples).
@@ -429,13 +449,11 @@ impl Film {
     /// [`Film::variance_of_mean`]), the test variance [`crate::Comparison::z_test`] takes.
     #[must_use]
     pub fn to_variance_of_mean_image(&self) -> Image {
-        self.image_of(|s, i| (s.variance(i) / f64::from(s.count[i].max(1))).as_vec3())
+        self.image_of(|s, i| (s.variance(i) / f64::from(s.0[i].count.max(1))).as_vec3())
     }
 
     fn image_of(&self, f: impl Fn(&Sums, usize) -> Vec3) -> Image {
-        let pixels = (0..self.sums.count.len())
-            .map(|i| f(&self.sums, i))
-            .collect();
+        let pixels = (0..self.sums.0.len()).map(|i| f(&self.sums, i)).collect();
         Image::from_pixels(self.width, self.height, pixels)
     }
 }

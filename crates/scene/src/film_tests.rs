@@ -26,8 +26,8 @@ fn mean_and_variance_match_the_closed_form() {
         film.mean(2, 1),
         Vec3::new((nf + 1.0) / 2.0, -(nf + 1.0) / 2.0, 7.0)
     );
-    // The sums are exact integers in f64; the one rounding is the final division, so
-    // the variance is the closed form rounded to f32.
+    // The sums are exact integers (in units of 2⁻³²), exact in f64 too; the one rounding is
+    // the final division, so the variance is the closed form rounded to f32.
     let n64 = f64::from(n);
     let var = (n64 * (n64 + 1.0) / 12.0) as f32;
     let var_of_mean = (n64 * (n64 + 1.0) / 12.0 / n64) as f32;
@@ -55,11 +55,14 @@ fn mean_and_variance_match_the_closed_form() {
 }
 
 #[test]
-fn f64_sums_keep_the_variance_accurate() {
+fn fixed_point_sums_keep_the_variance_accurate() {
     // 10 000 samples 1 + 10⁻³ u, u uniform in [−1, 1): the sample variance is computed
-    // independently by the two-pass formula in f64. f64 sums agree to 10⁻⁴ relative (the
-    // bound n · 2⁻⁵³ · (μ/σ)² ≈ 4 · 10⁻⁶ with σ ≈ 5.8 · 10⁻⁴); the same formula with f32
-    // sums errs by more than 100 %, which is why the film keeps f64 sums.
+    // independently by the two-pass formula in f64. The fixed-point sums round each sample by
+    // at most 2⁻³³ in Σx and Σx²; as independent uniform errors they move the numerator
+    // Σx² − (Σx)²/n by about √n · 2⁻³³/√3 · √(1 + 4) ≈ 1.5 · 10⁻⁸ (σ), against its value
+    // (n − 1) s² ≈ 3.3 · 10⁻³: 4.5 · 10⁻⁶ relative, and converting the sums to f64 adds
+    // 2⁻⁵³ (μ/σ)² ≈ 3 · 10⁻¹⁰. They agree to 10⁻⁴ (over 20 σ); the same formula with f32
+    // sums errs by more than 100 %.
     let mut state = 7;
     let samples: Vec<f32> = (0..10_000)
         .map(|_| 1.0 + 1e-3 * (2.0 * uniform(&mut state) - 1.0))
@@ -182,16 +185,72 @@ fn merged_tiles_are_bit_identical_to_direct_accumulation() {
     for tile in &tiles {
         merged.merge(tile);
     }
-    let bits = |f: &Film| -> Vec<u64> {
-        f.sums
-            .sum
-            .iter()
-            .chain(&f.sums.sum_sq)
-            .flat_map(|v| v.to_array().map(f64::to_bits))
-            .collect()
+    assert_eq!(merged.pixel_sums(), direct.pixel_sums());
+}
+
+#[test]
+fn parts_of_the_samples_added_in_any_grouping_equal_one_film() {
+    // Each pixel's samples split into N index ranges, one film per range, the films added in
+    // a shuffled order and grouping: the same bits as one film of all samples in order. Values
+    // span magnitudes, signs and the special cases (NaN, ±∞, beyond the limit).
+    let (w, h, spp) = (7, 5, 23u32);
+    let sample = |x: u32, y: u32, k: u32| {
+        let mut s = u64::from(x) << 40 | u64::from(y) << 20 | u64::from(k);
+        let u = uniform(&mut s);
+        let special = match (x + y + k) % 11 {
+            0 => f32::NAN,
+            1 => f32::INFINITY,
+            2 => -2.0 * SAMPLE_LIMIT,
+            _ => u.powi(9) * 1e-3,
+        };
+        Vec3::new(u * 1e6, -u / 3.0, if x == 3 { special } else { u.powi(9) })
     };
-    assert_eq!(bits(&merged), bits(&direct));
-    assert_eq!(merged.sums.count, direct.sums.count);
+    let mut direct = Film::new(w, h);
+    for y in 0..h {
+        for x in 0..w {
+            for k in 0..spp {
+                direct.add_sample(x, y, sample(x, y, k));
+            }
+        }
+    }
+    assert!(direct.mean(3, 0).z.is_nan() || direct.mean(3, 0).z.is_infinite());
+    for n in [1u32, 2, 3, 7, 16] {
+        let parts: Vec<Film> = (0..n)
+            .map(|p| {
+                let mut film = Film::new(w, h);
+                for y in 0..h {
+                    for x in 0..w {
+                        for k in p * spp / n..(p + 1) * spp / n {
+                            film.add_sample(x, y, sample(x, y, k));
+                        }
+                    }
+                }
+                film
+            })
+            .collect();
+        // Reversed, then pairwise: ((p_{n−1} + p_{n−2}) + (p_{n−3} + …)).
+        let mut pairs: Vec<Film> = parts.into_iter().rev().collect();
+        while pairs.len() > 1 {
+            let mut next = Vec::new();
+            for pair in pairs.chunks(2) {
+                let mut a = pair[0].clone();
+                if let Some(b) = pair.get(1) {
+                    a.add(b);
+                }
+                next.push(a);
+            }
+            pairs = next;
+        }
+        assert_eq!(pairs[0].pixel_sums(), direct.pixel_sums(), "N = {n}");
+        let bits = |f: &Film| {
+            f.to_image()
+                .pixels()
+                .iter()
+                .map(|p| p.to_array().map(f32::to_bits))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(bits(&pairs[0]), bits(&direct), "N = {n}");
+    }
 }
 
 #[test]

@@ -48,7 +48,7 @@ pub use camera::{Camera, CameraRays, MAX_RESOLUTION};
 pub use environment::Environment;
 pub use error::SceneError;
 #[doc(inline)]
-pub use film::{Film, FilmTile, TileRect, Tiles};
+pub use film::{Film, FilmTile, PixelSums, SAMPLE_LIMIT, TileRect, Tiles};
 #[doc(inline)]
 pub use image::{Image, MAX_PIXELS, SizeError};
 pub use light::{Light, LightUse, PointSource, Unlit};
