@@ -42,6 +42,14 @@
 //! Integer sums make the film's accumulators bit-identical to adding the same samples to the
 //! film directly, whatever order the tiles are merged in (and whether or not they overlap).
 //!
+//! # Parts
+//!
+//! A render too large for one machine is split into N [`Part`]s, by pixel sample indices
+//! (every part covers the image) or by tiles ([`Split`]); each part's film is rendered in its
+//! own process (on its own machine, under a batch scheduler), written as a *partial film*
+//! (`strahl_io::part`), and the films are added ([`Film::add`]). The integer sums make the
+//! result bit-identical to the film of one process rendering all samples.
+//!
 //! Conventions: pixel (0, 0) is the top-left pixel, x goes right and y goes down; images are
 //! stored row-major, top row first.
 //!
@@ -70,7 +78,9 @@ use glam::{DVec3, Vec3};
 
 use crate::image::{Image, SizeError, pixel_count};
 
+mod part;
 mod sums;
+pub use part::{Part, PartError, Split};
 pub use sums::{PixelSums, SAMPLE_LIMIT};
 
 /// The per-pixel accumulators of a film or tile.

@@ -48,7 +48,7 @@ pub use camera::{Camera, CameraRays, MAX_RESOLUTION};
 pub use environment::Environment;
 pub use error::SceneError;
 #[doc(inline)]
-pub use film::{Film, FilmTile, PixelSums, SAMPLE_LIMIT, TileRect, Tiles};
+pub use film::{Film, FilmTile, Part, PartError, PixelSums, SAMPLE_LIMIT, Split, TileRect, Tiles};
 #[doc(inline)]
 pub use image::{Image, MAX_PIXELS, SizeError};
 pub use light::{Light, LightUse, PointSource, Unlit};

@@ -133,7 +133,15 @@ impl Whitted {
         let cam = scene.camera();
         let mut film = Film::new(cam.width(), cam.height());
         let pattern = PixelPattern::new(self.pattern, self.samples_per_pixel, self.seed);
-        let rects: Vec<TileRect> = film.tiles(self.tile_size.max(1)).collect();
+        let part = self.part;
+        let rects: Vec<TileRect> = film
+            .tiles(self.tile_size.max(1))
+            .enumerate()
+            .filter(|&(t, _)| part.has_tile(t))
+            .map(|(_, r)| r)
+            .collect();
+        let samples = part.samples(pattern.samples_per_pixel());
+        let width = cam.width() as usize;
         let done = AtomicUsize::new(0);
         let total = rects.len();
         let cancelled = || control.cancel.is_some_and(|c| c.load(Ordering::Relaxed));
@@ -149,13 +157,14 @@ impl Whitted {
                     match self.adaptive {
                         None => {
                             pattern.fill(UVec2::new(x, y), &mut offsets);
-                            for (k, o) in offsets.iter().enumerate() {
+                            for k in samples.clone() {
                                 let px = UVec2::new(x, y);
-                                let film = Vec2::new(x as f32, y as f32) + *o;
-                                let l = self.sample(&view, film, px, k as u32, &mut stats, None);
+                                let film = Vec2::new(x as f32, y as f32) + offsets[k as usize];
+                                let l = self.sample(&view, film, px, k, &mut stats, None);
                                 out.add_sample(x, y, l);
                             }
                         }
+                        Some(_) if !part.has_pixel(y as usize * width + x as usize) => {}
                         Some(a) => {
                             let l = self.adaptive_pixel(
                                 &view,

@@ -25,6 +25,7 @@
 //! used as a pinhole (no lens, no motion): those belong to the distributed tracer too.
 
 use strahl_sampling::Pattern;
+use strahl_scene::Part;
 
 /// Adaptive supersampling (POV-Ray's method 2, Radiance's `-ps/-pt`): trace the corners of the
 /// pixel, and where they differ by more than `threshold` (largest channel of the difference
@@ -78,12 +79,16 @@ pub struct Whitted {
     pub seed: u64,
     /// The side of the square tiles rendered in parallel.
     pub tile_size: u32,
+    /// The share of the render to do ([`Part::WHOLE`] for all of it): the film of each part
+    /// holds only that part's samples, and the films of all parts added together equal the
+    /// whole render's bit for bit.
+    pub part: Part,
 }
 
 impl Default for Whitted {
     /// Rays to depth 5 with adaptive depth control at weight 1/255, one sample per pixel at its
     /// centre ([`Pattern::Grid`]), no adaptive supersampling, no Fresnel weighting, seed 0,
-    /// tiles of 16 × 16 pixels. The command-line tool's `--pipeline whitted` has the same
+    /// tiles of 16 × 16 pixels, the whole render. The command-line tool's `--pipeline whitted` has the same
     /// defaults.
     fn default() -> Self {
         Self {
@@ -95,6 +100,7 @@ impl Default for Whitted {
             fresnel: false,
             seed: 0,
             tile_size: 16,
+            part: Part::WHOLE,
         }
     }
 }
