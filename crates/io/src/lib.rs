@@ -4,6 +4,8 @@
 //!   OBJ file with its MTL ([`load_obj`]), or a glTF 2.0 file ([`load_gltf`]), by extension;
 //! - [`write_toml`]: a scene as TOML plus one OBJ file per mesh;
 //! - [`image`]: EXR in and out (linear float RGB, bit-exact), PNG out (exposure, sRGB);
+//! - [`part`]: partial films, the parts of a render split across processes, written and read
+//!   with their sums exact;
 //! - [`texture`]: PNG and JPEG textures in ([`load_texture`], [`decode_texture`]), for the
 //!   loaders' texture maps;
 //! - errors arranged by who is at fault: [`LoadError`] and [`image::ImageError`]. Bad input is an error naming the file,
@@ -19,6 +21,7 @@ mod error;
 pub mod gltf;
 pub mod image;
 pub mod obj;
+pub mod part;
 pub mod texture;
 pub mod toml_scene;
 
