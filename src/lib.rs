@@ -9,7 +9,9 @@
 //! names. Every crate's docs name its items by the crate's own name (`strahl_scene::Scene`);
 //! through the facade the same item is `strahl::scene::Scene`, and `glam` is `strahl::glam`
 //! ([`paths`] has one example per crate written that way). To measure a render's error
-//! against a reference, leave out the lights' pixels: [`area_light_pixels`].
+//! against a reference, leave out the lights' pixels: [`area_light_pixels`]. To spread a
+//! render over machines, render its parts ([`scene::Part`]), write them as partial films
+//! ([`io::part`]) and add them up exactly ([`merge`]).
 //!
 //! | module | crate | what it holds |
 //! | --- | --- | --- |
@@ -32,6 +34,7 @@
 //! ```
 
 pub mod combined;
+pub mod merge;
 pub mod paths;
 
 pub use glam;

@@ -31,6 +31,9 @@ pub(crate) enum Command {
     Render(Box<RenderArgs>),
     /// Describe a scene: camera, objects, primitives, materials, lights, features.
     Info(InfoArgs),
+    /// Merge the partial films of a render split by `strahl render --part K/N` into its image,
+    /// equal bit for bit to the image of one process.
+    Merge(MergeArgs),
     /// Render a scene with every pipeline at several settings; time and error against one
     /// reference, as a Markdown and CSV table and an error-versus-time SVG plot.
     Compare(CompareArgs),
@@ -147,6 +150,21 @@ fn pixel(s: &str) -> Result<Pixel, String> {
             .map_err(|e| format!("`{s}` is not a pixel X,Y: {e}"))
     };
     Ok(Pixel { x: n(x)?, y: n(y)? })
+}
+
+/// `K/N` with 0 ≤ K < N ≤ 2²⁰.
+fn part(s: &str) -> Result<(u32, u32), String> {
+    let bad = || format!("`{s}`: expected K/N with 0 ≤ K < N ≤ 1048576, e.g. 0/4");
+    let (k, n) = s.split_once('/').ok_or_else(bad)?;
+    let (k, n): (u32, u32) = (
+        k.trim().parse().map_err(|_| bad())?,
+        n.trim().parse().map_err(|_| bad())?,
+    );
+    if k < n && n <= 1 << 20 {
+        Ok((k, n))
+    } else {
+        Err(bad())
+    }
 }
 
 fn finite(s: &str) -> Result<f32, String> {
@@ -327,6 +345,14 @@ pub(crate) struct RenderArgs {
     /// Where the ray tree goes as JSON; its OBJ lines go next to it (same name, .obj).
     #[arg(long, value_name = "FILE.json", default_value = "out/ray-tree.json")]
     pub(crate) ray_tree_out: PathBuf,
+    /// Render only part K (0-based) of N of this render, and write its partial film to --out
+    /// (whatever its extension; `.part` in the docs) for `strahl merge`.
+    #[arg(long, value_name = "K/N", value_parser = part)]
+    pub(crate) part: Option<(u32, u32)>,
+    /// How --part divides the render: each part a range of every pixel's samples, or every
+    /// N-th tile [default: samples].
+    #[arg(long, value_enum)]
+    pub(crate) split: Option<SplitArg>,
 }
 
 impl RenderArgs {
@@ -378,6 +404,8 @@ impl RenderArgs {
             ("--max-depth", self.max_depth.is_some()),
             ("--min-weight", self.min_weight.is_some()),
             ("--fresnel", self.fresnel),
+            ("--part", self.part.is_some()),
+            ("--split", self.split.is_some()),
             ("--ray-tree", self.ray_tree.is_some()),
             ("--light-samples", self.light_samples.is_some()),
             ("--direct", self.direct.is_some()),
@@ -411,6 +439,36 @@ pub(crate) struct CompareArgs {
     /// One small setting per pipeline (a smoke test).
     #[arg(long)]
     pub(crate) quick: bool,
+}
+
+/// How `--part` divides a render.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
+pub(crate) enum SplitArg {
+    /// Every part renders the whole image, a range of each pixel's samples.
+    Samples,
+    /// Part K renders the tiles whose row-major index is K modulo N.
+    Tiles,
+}
+
+/// `strahl merge`.
+#[derive(Debug, Args)]
+pub(crate) struct MergeArgs {
+    /// The partial films of `strahl render --part K/N`, in any order.
+    #[arg(required = true, value_name = "PART")]
+    pub(crate) parts: Vec<PathBuf>,
+    /// The merged image: .exr (linear) or .png.
+    #[arg(long, value_name = "FILE.exr|FILE.png")]
+    pub(crate) out: PathBuf,
+    /// Write what was merged as JSON: the parts, samples per pixel, the parts' statistics.
+    #[arg(long, value_name = "FILE.json")]
+    pub(crate) stats: Option<PathBuf>,
+    /// Merge the parts that are there even if some are missing (and say how many samples each
+    /// pixel got).
+    #[arg(long)]
+    pub(crate) allow_missing: bool,
+    /// PNG exposure in stops, as for `strahl render`.
+    #[arg(long, default_value_t = 0.0, value_parser = finite, allow_negative_numbers = true)]
+    pub(crate) exposure: f32,
 }
 
 /// `strahl info`.

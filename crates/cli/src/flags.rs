@@ -10,6 +10,8 @@ const FLAG_PIPELINES: &[(&str, &[Pipeline])] = {
         ("--adaptive-threshold", &[W, D]),
         ("--adaptive-depth", &[W, D]),
         ("--ray-tree", &[W, D]),
+        ("--part", &[W, D, RT]),
+        ("--split", &[W, D, RT]),
         ("--max-depth", &[W, D, RT]),
         ("--min-weight", &[W, D, RT]),
         ("--fresnel", &[W, D, RT]),

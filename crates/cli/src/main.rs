@@ -13,6 +13,8 @@
 //!               [--form-factors analytic|hemicube|raycast] [--hemicube-resolution R]
 //!               [--ff-rays K] [--ff-points P] [--solver jacobi|gauss-seidel|progressive]
 //!               [--tolerance T] [--max-iterations N] [--no-reciprocity] [--radiosity-out FILE.ply]
+//!               [--part K/N [--split samples|tiles]] (whitted, distributed, radiosity-trace)
+//! strahl merge PART… --out FILE.exr|FILE.png [--stats FILE.json] [--allow-missing] [--exposure E]
 //! strahl info [SCENE]
 //! strahl compare [SCENE] [--reference FILE.exr] [--size N] [--out DIR] [--quick]
 //! ```
@@ -27,6 +29,7 @@ mod args;
 mod compare;
 mod flags;
 mod info;
+mod parts;
 mod radiosity;
 mod render;
 
@@ -184,6 +187,7 @@ fn main() -> ExitCode {
         Command::Render(a) => render::run(&a),
         Command::Info(a) => info::run(&a),
         Command::Compare(a) => compare::run(&a),
+        Command::Merge(a) => parts::merge(&a),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,

@@ -9,8 +9,8 @@ use strahl::radiosity::display::{self, write_ply};
 use strahl::radiosity::{FormFactorMethod, Meshing, Radiosity, Settings, Solved, Solver};
 use strahl::raster::Pipeline as Raster;
 use strahl::sampling::PixelPattern;
-use strahl::scene::Scene;
-use strahl::trace::Distributed;
+use strahl::scene::{Part, Scene};
+use strahl::trace::{Distributed, Whitted};
 
 use crate::args::{FormFactorArg, RenderArgs, SolverArg};
 use crate::render::{Format, json_str, pattern, refocused, resized, whitted, write_image};
@@ -211,12 +211,18 @@ pub(crate) fn run(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
 /// `strahl render --pipeline radiosity-trace`: the radiosity pass, then the distributed tracer
 /// with its indirect light.
 pub(crate) fn run_trace(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
-    let format = Format::of(&a.out)?;
+    let part = crate::parts::part_of(a)?;
+    // A part goes to a partial film, whatever the extension.
+    let format = if a.part.is_some() {
+        Format::Exr
+    } else {
+        Format::of(&a.out)?
+    };
     let (scene, name) = load_scene(a.scene.as_deref())?;
     let scene = refocused(resized(scene, a)?, a)?;
     let radiosity = config(a)?;
     point_light_note(&scene, "radiosity-trace");
-    let base = whitted(a);
+    let base = Whitted { part, ..whitted(a) };
     let combined = RadiosityTrace {
         radiosity,
         tracer: Distributed {
@@ -230,6 +236,25 @@ pub(crate) fn run_trace(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
     };
     let result = combined.render(&scene)?;
     crate::warn_unlit("radiosity-trace", result.render.stats.unlit);
+    if a.part.is_some() {
+        // Every part solves the radiosity pass itself (see `strahl render --help`).
+        let mut whole = combined;
+        whole.tracer.base.part = Part::WHOLE;
+        let print = crate::parts::fingerprint("radiosity-trace", &scene, &whole);
+        let extra = format!(", \"radiosity_seconds\": {}", result.radiosity_seconds);
+        let trace = result.render.stats.wall_seconds;
+        let json = stats_json(
+            a,
+            &name,
+            &radiosity,
+            &result.solved,
+            trace,
+            start.elapsed().as_secs_f64(),
+            &extra,
+        );
+        let tile_size = combined.tracer.base.tile_size;
+        return crate::parts::write(a, result.render.film, part, tile_size, print, json);
+    }
     write_image(a, format, &result.render.film.to_image())?;
     let solved = &result.solved;
     if let Some(path) = &a.radiosity_out {

@@ -10,7 +10,7 @@ use strahl::glam::Vec3;
 use strahl::io::image::{PngOptions, write_exr, write_png};
 use strahl::raster::{Pipeline as Raster, Shading, Stats};
 use strahl::sampling::{Pattern, PixelPattern};
-use strahl::scene::{Environment, Image, Scene};
+use strahl::scene::{Environment, Image, Part, Scene};
 use strahl::trace::{
     Adaptive, Cancelled, Control, DirectLight, Distributed, EmitterSampling, LightSelection,
     Progress, RayTree, Render, Strategy, Whitted,
@@ -135,6 +135,17 @@ impl Tracer {
             | Pipeline::Phong
             | Pipeline::Radiosity
             | Pipeline::RadiosityTrace => Self::Whitted(whitted(a)),
+        }
+    }
+
+    /// The same tracer rendering `part` of the render.
+    fn with_part(self, part: Part) -> Self {
+        match self {
+            Self::Whitted(w) => Self::Whitted(Whitted { part, ..w }),
+            Self::Distributed(mut d) => {
+                d.base.part = part;
+                Self::Distributed(d)
+            }
         }
     }
 
@@ -452,7 +463,13 @@ pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
     if !a.pipeline.is_tracer() {
         return raster(a, start);
     }
-    let format = Format::of(&a.out)?;
+    let part = crate::parts::part_of(a)?;
+    // A part goes to a partial film, whatever the extension.
+    let format = if a.part.is_some() {
+        Format::Exr
+    } else {
+        Format::of(&a.out)?
+    };
     let obj = a.ray_tree.map(|_| obj_path(&a.ray_tree_out)).transpose()?;
     let (scene, name) = load_scene(a.scene.as_deref())?;
     let scene = refocused(resized(scene, a)?, a)?;
@@ -487,7 +504,7 @@ pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
              glass, one shadow ray per light)"
         );
     }
-    let tracer = Tracer::of(a);
+    let tracer = Tracer::of(a).with_part(part);
     let out = match a.threads {
         None => trace(&scene, &tracer, a)?,
         Some(t) => rayon::ThreadPoolBuilder::new()
@@ -498,6 +515,13 @@ pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
     };
 
     crate::warn_unlit(a.pipeline.name(), out.render.stats.unlit);
+    if a.part.is_some() {
+        let whole = tracer.with_part(Part::WHOLE);
+        let print = crate::parts::fingerprint(a.pipeline.name(), &scene, &whole);
+        let stats = stats_json(&out, &scene, &name, &tracer, a);
+        let tile_size = tracer.base().tile_size;
+        return crate::parts::write(a, out.render.film, part, tile_size, print, stats);
+    }
     let image = out.render.film.to_image();
     write_image(a, format, &image)?;
     if let Some(path) = &a.stats {

@@ -19,7 +19,11 @@ fn sample_part() -> PartialFilm {
     for k in 0..7 {
         film.add_sample(1, 0, Vec3::new(k as f32 * 0.37, -(k as f32) * 1e-7, 3e9));
     }
-    film.add_sample(2, 1, Vec3::new(f32::NAN, f32::INFINITY, -2.0 * SAMPLE_LIMIT));
+    film.add_sample(
+        2,
+        1,
+        Vec3::new(f32::NAN, f32::INFINITY, -2.0 * SAMPLE_LIMIT),
+    );
     let mut sums = film.pixel_sums().to_vec();
     sums[14] = PixelSums {
         sum: [i128::MIN, i128::MAX, -1],
@@ -66,9 +70,15 @@ fn truncated_files_are_refused_wherever_they_end() {
         let message = e.to_string();
         assert!(message.starts_with("bad.part: "), "{message}");
         match end {
-            0..=7 => assert!(matches!(e, PartFileError::Corrupt { .. }), "{end}: {message}"),
+            0..=7 => assert!(
+                matches!(e, PartFileError::Corrupt { .. }),
+                "{end}: {message}"
+            ),
             _ => assert!(
-                matches!(e, PartFileError::Truncated { .. } | PartFileError::Corrupt { .. }),
+                matches!(
+                    e,
+                    PartFileError::Truncated { .. } | PartFileError::Corrupt { .. }
+                ),
                 "{end}: {message}"
             ),
         }
@@ -76,7 +86,10 @@ fn truncated_files_are_refused_wherever_they_end() {
     // Cut inside the pixels: truncated (or, where the cut lands after a complete pixel
     // record, the checksum no longer matches).
     let e = error_of(&bytes[..bytes.len() - 20]);
-    assert!(e.to_string().contains("truncated") || e.to_string().contains("checksum"), "{e}");
+    assert!(
+        e.to_string().contains("truncated") || e.to_string().contains("checksum"),
+        "{e}"
+    );
 }
 
 #[test]
