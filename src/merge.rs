@@ -102,9 +102,134 @@ fn list(missing: &[u32]) -> String {
     s.join(", ")
 }
 
-/// Merges the parts `parts` (each with the file it came from, for the errors): all must share
-/// the fingerprint, size, part count, split and tile size, and no index may come twice.
-/// Without `allow_missing`, all N parts must be there.
+/// Merges parts one at a time, so that only the sum and one part are in memory: each part
+/// [`Merger::add`]ed is checked against the first and added; [`Merger::finish`] checks that
+/// none is missing. Integer sums make the result independent of the order of the parts, but
+/// [`merge_parts`] (and `strahl merge`) add them in the order of their index anyway.
+#[derive(Debug, Default)]
+pub struct Merger {
+    /// The first part's file and what every other part must match.
+    first: Option<(PathBuf, Header)>,
+    film: Option<Film>,
+    /// Each index merged, with its file.
+    seen: Vec<(u32, PathBuf)>,
+    stats: Vec<(PathBuf, String)>,
+}
+
+/// What the parts of one render share.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Header {
+    fingerprint: Fingerprint,
+    size: (u32, u32),
+    count: u32,
+    split: Split,
+    tile_size: u32,
+}
+
+impl Header {
+    fn of(p: &PartialFilm) -> Self {
+        Self {
+            fingerprint: p.fingerprint,
+            size: (p.film.width(), p.film.height()),
+            count: p.part.count(),
+            split: p.part.split(),
+            tile_size: p.tile_size,
+        }
+    }
+
+    /// The fields by name, as the errors show them.
+    fn fields(&self) -> [(&'static str, String); 5] {
+        [
+            ("fingerprint", self.fingerprint.to_string()),
+            ("size", format!("{}×{}", self.size.0, self.size.1)),
+            ("part count", self.count.to_string()),
+            ("split", self.split.name().to_string()),
+            ("tile size", self.tile_size.to_string()),
+        ]
+    }
+}
+
+impl Merger {
+    /// No parts yet.
+    #[must_use]
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Checks part `p` (from file `path`) against the first part added and adds its film.
+    ///
+    /// # Errors
+    ///
+    /// [`MergeError::Mismatch`] for a part of another render (or split otherwise),
+    /// [`MergeError::Duplicate`] for an index added before.
+    pub fn add(&mut self, path: PathBuf, p: PartialFilm) -> Result<(), MergeError> {
+        let header = Header::of(&p);
+        if let Some((first, head)) = &self.first {
+            for ((what, found), (_, expected)) in header.fields().into_iter().zip(head.fields()) {
+                if found != expected {
+                    return Err(MergeError::Mismatch {
+                        path,
+                        first: first.clone(),
+                        what,
+                        found,
+                        expected,
+                    });
+                }
+            }
+        }
+        let index = p.part.index();
+        if let Some((_, other)) = self.seen.iter().find(|(k, _)| *k == index) {
+            return Err(MergeError::Duplicate {
+                path,
+                other: other.clone(),
+                index,
+                count: header.count,
+            });
+        }
+        self.seen.push((index, path.clone()));
+        self.stats.push((path.clone(), p.stats));
+        match &mut self.film {
+            Some(film) => film.add(&p.film),
+            None => self.film = Some(p.film),
+        }
+        self.first.get_or_insert((path, header));
+        Ok(())
+    }
+
+    /// The merged film.
+    ///
+    /// # Errors
+    ///
+    /// [`MergeError::Empty`] if no part was added, [`MergeError::Missing`] if parts are
+    /// missing and `allow_missing` is false.
+    pub fn finish(self, allow_missing: bool) -> Result<Merged, MergeError> {
+        let (Some((_, head)), Some(film)) = (self.first, self.film) else {
+            return Err(MergeError::Empty);
+        };
+        let count = head.count;
+        let mut merged: Vec<u32> = self.seen.iter().map(|(k, _)| *k).collect();
+        merged.sort_unstable();
+        let missing: Vec<u32> = (0..count)
+            .filter(|k| merged.binary_search(k).is_err())
+            .collect();
+        if !missing.is_empty() && !allow_missing {
+            return Err(MergeError::Missing { missing, count });
+        }
+        Ok(Merged {
+            film,
+            count,
+            merged,
+            missing,
+            fingerprint: head.fingerprint,
+            split: head.split,
+            parts: self.stats,
+        })
+    }
+}
+
+/// Merges the parts `parts` (each with the file it came from, for the errors), in the order
+/// of their index: all must share the fingerprint, size, part count, split and tile size, and
+/// no index may come twice. Without `allow_missing`, all N parts must be there.
 ///
 /// # Errors
 ///
@@ -114,66 +239,9 @@ pub fn merge_parts(
     allow_missing: bool,
 ) -> Result<Merged, MergeError> {
     parts.sort_by_key(|(_, p)| p.part.index());
-    let Some((first, head)) = parts.first() else {
-        return Err(MergeError::Empty);
-    };
-    let (first, head) = (first.clone(), head.clone());
-    let count = head.part.count();
-    let key = |p: &PartialFilm| {
-        [
-            ("fingerprint", p.fingerprint.to_string()),
-            ("size", format!("{}×{}", p.film.width(), p.film.height())),
-            ("part count", p.part.count().to_string()),
-            ("split", p.part.split().name().to_string()),
-            ("tile size", p.tile_size.to_string()),
-        ]
-    };
-    let expected = key(&head);
-    for (path, p) in &parts {
-        for ((what, found), (_, want)) in key(p).into_iter().zip(&expected) {
-            if found != *want {
-                return Err(MergeError::Mismatch {
-                    path: path.clone(),
-                    first: first.clone(),
-                    what,
-                    found,
-                    expected: want.clone(),
-                });
-            }
-        }
-    }
-    for pair in parts.windows(2) {
-        if pair[0].1.part.index() == pair[1].1.part.index() {
-            return Err(MergeError::Duplicate {
-                path: pair[1].0.clone(),
-                other: pair[0].0.clone(),
-                index: pair[1].1.part.index(),
-                count,
-            });
-        }
-    }
-    let merged: Vec<u32> = parts.iter().map(|(_, p)| p.part.index()).collect();
-    let missing: Vec<u32> = (0..count)
-        .filter(|k| merged.binary_search(k).is_err())
-        .collect();
-    if !missing.is_empty() && !allow_missing {
-        return Err(MergeError::Missing { missing, count });
-    }
-    let mut parts = parts.into_iter();
-    let (path, p) = parts.next().unwrap_or((first, head));
-    let mut film = p.film;
-    let mut files = vec![(path, p.stats)];
+    let mut merger = Merger::new();
     for (path, p) in parts {
-        film.add(&p.film);
-        files.push((path, p.stats));
+        merger.add(path, p)?;
     }
-    Ok(Merged {
-        film,
-        count,
-        merged,
-        missing,
-        fingerprint: p.fingerprint,
-        split: p.part.split(),
-        parts: files,
-    })
+    merger.finish(allow_missing)
 }

@@ -5,8 +5,8 @@ use std::path::Path;
 use std::time::Instant;
 
 use strahl::io::image::{PngOptions, write_exr, write_png};
-use strahl::io::part::{Fingerprint, PartialFilm, read_part, write_part};
-use strahl::merge::merge_parts;
+use strahl::io::part::{Fingerprint, PartialFilm, read_part, read_part_header, write_part};
+use strahl::merge::Merger;
 use strahl::scene::{Film, Part, Scene, Split};
 
 use crate::args::{MergeArgs, RenderArgs, SplitArg};
@@ -84,12 +84,22 @@ fn peak_memory() -> Option<u64> {
 pub(crate) fn merge(a: &MergeArgs) -> Result<(), Failure> {
     let start = Instant::now();
     let format = Format::of(&a.out)?;
-    let mut parts = Vec::with_capacity(a.parts.len());
+    // The headers first, to add the parts in the order of their index; then one part at a
+    // time, so that only the sum and one part are in memory.
+    let mut order = Vec::with_capacity(a.parts.len());
     for path in &a.parts {
-        parts.push((path.clone(), read_part(path)?));
+        order.push((read_part_header(path)?.part.index(), path));
     }
-    let read_seconds = start.elapsed().as_secs_f64();
-    let merged = merge_parts(parts, a.allow_missing)?;
+    order.sort_by_key(|&(k, _)| k);
+    let mut merger = Merger::new();
+    let mut read_seconds = 0.0;
+    for (_, path) in order {
+        let t = Instant::now();
+        let part = read_part(path)?;
+        read_seconds += t.elapsed().as_secs_f64();
+        merger.add(path.clone(), part)?;
+    }
+    let merged = merger.finish(a.allow_missing)?;
     let image = merged.film.to_image();
     create_parent(&a.out)?;
     match format {

@@ -226,43 +226,29 @@ pub fn decode_part(bytes: &[u8], path: &Path) -> Result<PartialFilm, PartFileErr
         path: path.to_path_buf(),
         what: format!("{} bytes end {what}", bytes.len()),
     };
-    if bytes.len() < MAGIC.len() || &bytes[..MAGIC.len()] != MAGIC {
-        return Err(corrupt("no STRAHLPF magic at the start".into()));
-    }
-    let mut r = Reader { bytes, at: 8 };
-    let header = "inside the header";
-    let version = r.u32().ok_or_else(|| truncated(header))?;
-    if version != VERSION {
-        return Err(corrupt(format!(
-            "version {version}, this strahl reads version {VERSION}"
-        )));
-    }
-    let fingerprint = Fingerprint(r.u64().ok_or_else(|| truncated(header))?);
-    let mut fields = [0u32; 4];
-    for f in &mut fields {
-        *f = r.u32().ok_or_else(|| truncated(header))?;
-    }
-    let [width, height, index, count] = fields;
-    let split = match r.take(1).ok_or_else(|| truncated(header))?[0] {
-        0 => Split::Samples,
-        1 => Split::Tiles,
-        s => return Err(corrupt(format!("split {s} (0 samples, 1 tiles)"))),
-    };
-    let part = Part::new(index, count, split).map_err(|e| corrupt(e.to_string()))?;
-    let tile_size = r.u32().ok_or_else(|| truncated(header))?;
-    let stats_len = r.u32().ok_or_else(|| truncated(header))? as usize;
+    let (h, stats_len) = parse_header(bytes, path)?;
+    let (
+        PartHeader {
+            part,
+            width,
+            height,
+            tile_size,
+            fingerprint,
+        },
+        mut r,
+    ) = (
+        h,
+        Reader {
+            bytes,
+            at: HEADER_BYTES,
+        },
+    );
     let stats = r
         .take(stats_len)
         .ok_or_else(|| truncated("inside the statistics"))?;
     let stats = String::from_utf8(stats.to_vec())
         .map_err(|_| corrupt("the statistics are not UTF-8".into()))?;
-    let pixels = u64::from(width) * u64::from(height);
-    if pixels == 0 || pixels > strahl_scene::MAX_PIXELS {
-        return Err(corrupt(format!(
-            "{width}×{height} pixels is not between 1 and 2²⁸ pixels"
-        )));
-    }
-    let pixels = pixels as usize;
+    let pixels = width as usize * height as usize;
     // At least a byte a pixel and the checksum: checked before the film is allocated.
     if bytes.len() - r.at < pixels + 8 {
         return Err(truncated(&format!(
@@ -321,6 +307,98 @@ pub fn decode_part(bytes: &[u8], path: &Path) -> Result<PartialFilm, PartFileErr
         fingerprint,
         stats,
     })
+}
+
+/// The bytes before the statistics.
+const HEADER_BYTES: usize = 45;
+
+/// A partial film's header: which part of which render, without the pixels.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct PartHeader {
+    /// Which part of how many, and how split.
+    pub part: Part,
+    /// The film's width.
+    pub width: u32,
+    /// The film's height.
+    pub height: u32,
+    /// The render's tile size.
+    pub tile_size: u32,
+    /// The render's fingerprint.
+    pub fingerprint: Fingerprint,
+}
+
+/// Reads only the header of the partial film at `path` (its first 45 bytes), e.g. to order
+/// parts by index before reading them one at a time.
+///
+/// # Errors
+///
+/// As [`read_part`], for the header.
+pub fn read_part_header(path: impl AsRef<Path>) -> Result<PartHeader, PartFileError> {
+    use std::io::Read as _;
+    let path = path.as_ref();
+    let io = |source| PartFileError::Io {
+        path: path.to_path_buf(),
+        source,
+    };
+    let mut bytes = Vec::with_capacity(HEADER_BYTES);
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(HEADER_BYTES as u64)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    parse_header(&bytes, path).map(|(h, _)| h)
+}
+
+/// The header of `bytes` and the length of the statistics after it.
+fn parse_header(bytes: &[u8], path: &Path) -> Result<(PartHeader, usize), PartFileError> {
+    let corrupt = |what: String| PartFileError::Corrupt {
+        path: path.to_path_buf(),
+        what,
+    };
+    let truncated = |what: &str| PartFileError::Truncated {
+        path: path.to_path_buf(),
+        what: format!("{} bytes end {what}", bytes.len()),
+    };
+    if bytes.len() < MAGIC.len() || &bytes[..MAGIC.len()] != MAGIC {
+        return Err(corrupt("no STRAHLPF magic at the start".into()));
+    }
+    let mut r = Reader { bytes, at: 8 };
+    let header = "inside the header";
+    let version = r.u32().ok_or_else(|| truncated(header))?;
+    if version != VERSION {
+        return Err(corrupt(format!(
+            "version {version}, this strahl reads version {VERSION}"
+        )));
+    }
+    let fingerprint = Fingerprint(r.u64().ok_or_else(|| truncated(header))?);
+    let mut fields = [0u32; 4];
+    for f in &mut fields {
+        *f = r.u32().ok_or_else(|| truncated(header))?;
+    }
+    let [width, height, index, count] = fields;
+    let split = match r.take(1).ok_or_else(|| truncated(header))?[0] {
+        0 => Split::Samples,
+        1 => Split::Tiles,
+        s => return Err(corrupt(format!("split {s} (0 samples, 1 tiles)"))),
+    };
+    let part = Part::new(index, count, split).map_err(|e| corrupt(e.to_string()))?;
+    let tile_size = r.u32().ok_or_else(|| truncated(header))?;
+    let stats_len = r.u32().ok_or_else(|| truncated(header))? as usize;
+    let pixels = u64::from(width) * u64::from(height);
+    if pixels == 0 || pixels > strahl_scene::MAX_PIXELS {
+        return Err(corrupt(format!(
+            "{width}×{height} pixels is not between 1 and 2²⁸ pixels"
+        )));
+    }
+    debug_assert_eq!(r.at, HEADER_BYTES);
+    let header = PartHeader {
+        part,
+        width,
+        height,
+        tile_size,
+        fingerprint,
+    };
+    Ok((header, stats_len))
 }
 
 /// A cursor over a partial film's bytes.
