@@ -17,7 +17,14 @@ while squeue -h -j "$array,$merge" 2>/dev/null | grep -q .; do sleep 1; done
 end=$(date +%s.%N)
 state=$(sacct -n -X -j "$merge" -o State 2>/dev/null | tr -d ' ' || true)
 [[ -f $work/image.exr ]] || { echo "no merged image (merge job state: ${state:-unknown}); logs in $work" >&2; exit 1; }
-"$STRAHL" render "$@" --out "$work/single.exr" 2>/dev/null
+# The single-process render: the same flags without --split (which only parts take).
+single=()
+while [[ $# -gt 0 ]]; do
+    if [[ $1 == --split ]]; then shift 2; continue; fi
+    single+=("$1")
+    shift
+done
+"$STRAHL" render "${single[@]}" --out "$work/single.exr" 2>/dev/null
 cmp "$work/image.exr" "$work/single.exr"
 echo "the merged image equals the single-process render byte for byte"
 awk -v a="$start" -v b="$end" 'BEGIN { printf "array and merge took %.1f s from submission\n", b - a }'

@@ -13,26 +13,26 @@
 //!
 //! # Why the sums are fixed-point integers
 //!
-//! Samples and means are `f32` (`Vec3`), but the sums are integers: a sample x enters Σx as
-//! round(x · 2³²) (an `i128`) and Σx² as round(x² · 2³²) (a `u128`; x² is exact in `f64`), per
-//! channel ([`PixelSums`]). Integer addition is exact and associative, so a pixel's sums are
-//! the same bits whatever order and grouping its samples were added in: tiles merged in any
-//! order, and films rendered as separate parts of the same samples (on other machines, say)
-//! and added, equal the film of one process, bit for bit. Floating-point sums cannot do that:
-//! (a + b) + c and a + (b + c) differ in their last bits.
+//! Samples and means are `f32` (`Vec3`), but the sums are integers ([`PixelSums`]): per
+//! channel, a sample x is rounded to q = round(x · 2³²) (an `i64`), q enters Σx (an `i128`) and
+//! round(q² / 2³²) enters Σx² (a `u128`), both in units of 2⁻³². Integer addition is exact and
+//! associative, so a pixel's sums are the same bits whatever order and grouping its samples
+//! were added in: tiles merged in any order, and films rendered as separate parts of the same
+//! samples (on other machines, say) and added, equal the film of one process, bit for bit.
+//! Floating-point sums cannot do that: (a + b) + c and a + (b + c) differ in their last bits.
 //!
-//! - **Precision:** each sample is rounded by at most 2⁻³³ ≈ 1.2 · 10⁻¹⁰ in Σx and in Σx², far
-//!   below the noise of any estimate (and below an `f32`'s own rounding for |x| ≥ 2⁻⁹). The
-//!   sums are exact beyond that, so the variance's cancellation (Σx² and (Σx)²/n nearly equal)
-//!   magnifies only the one rounding of converting them to `f64`: relative error about
-//!   2⁻⁵³ (μ/σ)², where `f64` sums have n times that and `f32` sums are useless (the test
-//!   `fixed_point_sums_keep_the_variance_accurate` shows both).
-//! - **Range:** |x| < 2³² ([`SAMPLE_LIMIT`], about 4.3 · 10⁹) and n < 2³², so the sums
+//! - **Precision:** each sample is rounded by at most 2⁻³³ ≈ 1.2 · 10⁻¹⁰ (below an `f32`'s
+//!   own rounding for |x| ≥ 2⁻⁹), and x² by about 2|x| · 2⁻³³ + 2⁻³³, far below the noise of any
+//!   estimate. The sums are exact beyond that, so the variance's cancellation (Σx² and
+//!   (Σx)²/n nearly equal) magnifies only the one rounding of converting them to `f64`:
+//!   relative error about 2⁻⁵³ (μ/σ)², where `f64` sums have n times that and `f32` sums are
+//!   useless (the test `fixed_point_sums_keep_the_variance_accurate` shows both).
+//! - **Range:** |x| < 2³¹ ([`SAMPLE_LIMIT`], about 2.1 · 10⁹) and n < 2³², so the sums
 //!   cannot overflow. A NaN sample makes its pixel's channel NaN, and a sample beyond the
 //!   limit or infinite makes it ±∞ (NaN if both signs came in), which the error metrics then
 //!   report rather than hide.
-//! - **Cost:** 112 bytes per pixel (pbrt-v4's `RGBFilm` keeps `double` sums, 52 bytes here
-//!   before), and a rounding per sample and channel.
+//! - **Cost:** 112 bytes per pixel (52 with the `f64` sums pbrt-v4's `RGBFilm` keeps), and
+//!   per sample and channel a rounding, a 64 × 64-bit product and two 128-bit additions.
 //!
 //! # Tiles
 //!

@@ -57,11 +57,13 @@ fn mean_and_variance_match_the_closed_form() {
 #[test]
 fn fixed_point_sums_keep_the_variance_accurate() {
     // 10 000 samples 1 + 10⁻³ u, u uniform in [−1, 1): the sample variance is computed
-    // independently by the two-pass formula in f64. The fixed-point sums round each sample by
-    // at most 2⁻³³ in Σx and Σx²; as independent uniform errors they move the numerator
-    // Σx² − (Σx)²/n by about √n · 2⁻³³/√3 · √(1 + 4) ≈ 1.5 · 10⁻⁸ (σ), against its value
-    // (n − 1) s² ≈ 3.3 · 10⁻³: 4.5 · 10⁻⁶ relative, and converting the sums to f64 adds
-    // 2⁻⁵³ (μ/σ)² ≈ 3 · 10⁻¹⁰. They agree to 10⁻⁴ (over 20 σ); the same formula with f32
+    // independently by the two-pass formula in f64. The film rounds each sample to x + e,
+    // |e| ≤ 2⁻³³, and its square to (x + e)² + t, |t| ≤ 2⁻³³. So its numerator Σx² − (Σx)²/n is
+    // that of the rounded samples plus Σt; the rounding moves the samples' own numerator by
+    // Σ 2(xᵢ − x̄) eᵢ, and as independent uniform errors the two are about
+    // √n · 2 σ · 2⁻³³/√3 ≈ 7.8 · 10⁻¹¹ and √n · 2⁻³³/√3 ≈ 6.7 · 10⁻⁹ (σ ≈ 5.8 · 10⁻⁴), against
+    // the numerator's value (n − 1) s² ≈ 3.3 · 10⁻³: 2 · 10⁻⁶ relative; converting the sums to
+    // f64 adds 2⁻⁵³ (μ/σ)² ≈ 3 · 10⁻¹⁰. They agree to 10⁻⁴ (50 σ); the same formula with f32
     // sums errs by more than 100 %.
     let mut state = 7;
     let samples: Vec<f32> = (0..10_000)

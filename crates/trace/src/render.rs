@@ -131,7 +131,7 @@ impl Whitted {
         let mut view = View::new(scene, geometry, dist);
         view.ambient = ambient;
         let cam = scene.camera();
-        let mut film = Film::new(cam.width(), cam.height());
+        let film = Film::new(cam.width(), cam.height());
         let pattern = PixelPattern::new(self.pattern, self.samples_per_pixel, self.seed);
         let part = self.part;
         let rects: Vec<TileRect> = film
@@ -186,24 +186,32 @@ impl Whitted {
             }
             Some((out, stats))
         };
-        #[cfg(feature = "parallel")]
-        let tiles: Vec<Option<(FilmTile, RenderStats)>> = {
-            use rayon::prelude::*;
-            rects.par_iter().map(tile).collect()
-        };
-        #[cfg(not(feature = "parallel"))]
-        let tiles: Vec<Option<(FilmTile, RenderStats)>> = rects.iter().map(tile).collect();
-        let mut stats = RenderStats::default();
-        let mut complete = true;
-        for t in tiles {
+        // Each tile is added to the film as soon as it is done (the integer sums make the
+        // result independent of the order), so at most one tile per thread is held besides
+        // the film.
+        let sum = std::sync::Mutex::new((film, RenderStats::default(), true));
+        let add = |t: Option<(FilmTile, RenderStats)>| {
+            let mut sum = sum
+                .lock()
+                .unwrap_or_else(std::sync::PoisonError::into_inner);
             match t {
                 Some((t, s)) => {
-                    film.merge(&t);
-                    stats += s;
+                    sum.0.merge(&t);
+                    sum.1 += s;
                 }
-                None => complete = false,
+                None => sum.2 = false,
             }
+        };
+        #[cfg(feature = "parallel")]
+        {
+            use rayon::prelude::*;
+            rects.par_iter().for_each(|r| add(tile(r)));
         }
+        #[cfg(not(feature = "parallel"))]
+        rects.iter().for_each(|r| add(tile(r)));
+        let (film, mut stats, complete) = sum
+            .into_inner()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
         stats.wall_seconds = start.elapsed().as_secs_f64();
         stats.unlit = scene.unlit(LightUse::All);
         let render = Render { film, stats };

@@ -48,7 +48,7 @@ fn parts_add_up_to_the_whole_render_bit_for_bit() {
         ..Distributed::default()
     };
     type Renderer<'a> = Box<dyn Fn(Part) -> Film + 'a>;
-    let renderers: Vec<(&str, Renderer)> = vec![
+    let renderers: Vec<(&str, Renderer<'_>)> = vec![
         (
             "whitted jittered",
             Box::new(|part| {

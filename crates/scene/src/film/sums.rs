@@ -3,13 +3,13 @@
 
 use glam::{DVec3, Vec3};
 
-/// The fixed-point scale of the sums: a sample x enters Σx as round(x · 2³²), and x² (exact in
-/// `f64`) enters Σx² as round(x² · 2³²).
+/// The fixed-point scale of the sums: a sample x is rounded to q = round(x · 2³²) (an `i64`),
+/// which enters Σx, and q² / 2³² rounded enters Σx² (both in units of 2⁻³²).
 const SCALE: f64 = 4_294_967_296.0;
 
-/// Samples of magnitude at least this (2³², about 4.3 · 10⁹) do not fit the fixed-point sums;
+/// Samples of magnitude at least this (2³¹, about 2.1 · 10⁹) do not fit the fixed-point sums;
 /// such a sample counts as infinite (with its sign), as an infinite sample does.
-pub const SAMPLE_LIMIT: f32 = 4_294_967_296.0;
+pub const SAMPLE_LIMIT: f32 = 2_147_483_648.0;
 
 /// The bits of [`PixelSums::special`] per channel c (0 red, 1 green, 2 blue): bit 3c a NaN
 /// sample, bit 3c + 1 a sample ≥ [`SAMPLE_LIMIT`] (or +∞), bit 3c + 2 one ≤ −[`SAMPLE_LIMIT`].
@@ -24,15 +24,26 @@ const NEGATIVE: u16 = 4;
 /// same bits.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
 pub struct PixelSums {
-    /// Σ round(x · 2³²) per channel.
+    /// Σ q per channel, q = round(x · 2³²).
     pub sum: [i128; 3],
-    /// Σ round(x² · 2³²) per channel.
+    /// Σ round(q² / 2³²) per channel.
     pub sum_sq: [u128; 3],
     /// The number of samples n.
     pub count: u32,
     /// Per channel three bits: a NaN sample, a sample ≥ [`SAMPLE_LIMIT`], a sample ≤
     /// −[`SAMPLE_LIMIT`] (bits 3c, 3c + 1, 3c + 2 for channel c); bits 9 to 15 are zero.
     pub special: u16,
+}
+
+/// round(x · 2³²), halves away from zero (as `f64::round`), for |x| < 2³¹: x · 2³² is exact
+/// in `f64` and below 2⁶³ in magnitude, so truncating it to an `i64` and correcting by the
+/// exact remainder needs no call to `round` (which baseline x86-64 lacks as an instruction).
+#[inline]
+fn fixed(x: f32) -> i64 {
+    let v = f64::from(x) * SCALE;
+    let t = v as i64;
+    let r = v - t as f64;
+    t + i64::from(r >= 0.5) - i64::from(r <= -0.5)
 }
 
 impl PixelSums {
@@ -45,9 +56,10 @@ impl PixelSums {
     pub fn add_sample(&mut self, radiance: Vec3) {
         for (c, x) in radiance.to_array().into_iter().enumerate() {
             if x.abs() < SAMPLE_LIMIT {
-                let x = f64::from(x);
-                self.sum[c] += (x * SCALE).round() as i128;
-                self.sum_sq[c] += (x * x * SCALE).round() as u128;
+                let q = fixed(x);
+                self.sum[c] += i128::from(q);
+                let q = i128::from(q);
+                self.sum_sq[c] += ((q * q + (1 << 31)) >> 32) as u128;
             } else {
                 let bit = if x.is_nan() {
                     NAN
