@@ -150,6 +150,10 @@ mod tests {
             "--no-reciprocity",
             "--radiosity-out",
             "m.ply",
+            "--part",
+            "0/2",
+            "--split",
+            "tiles",
         ];
         let Command::Render(a) = Cli::try_parse_from(every).expect("parses").command else {
             panic!("not render");

@@ -141,9 +141,7 @@ pub fn encode_part(part: &PartialFilm) -> Vec<u8> {
     let (film, p) = (&part.film, part.part);
     let mut out = Vec::with_capacity(64 + part.stats.len() + film.pixel_sums().len() * 8);
     out.extend_from_slice(MAGIC);
-    for v in [VERSION] {
-        out.extend_from_slice(&v.to_le_bytes());
-    }
+    out.extend_from_slice(&VERSION.to_le_bytes());
     out.extend_from_slice(&part.fingerprint.0.to_le_bytes());
     for v in [film.width(), film.height(), p.index(), p.count()] {
         out.extend_from_slice(&v.to_le_bytes());

@@ -71,8 +71,10 @@ fn every_layout_decodes_as_the_exr_crate_does() {
                         blocks,
                         line_order,
                     };
-                    let mut attributes = x::LayerAttributes::default();
-                    attributes.layer_position = x::Vec2(-5, 3);
+                    let attributes = x::LayerAttributes {
+                        layer_position: x::Vec2(-5, 3),
+                        ..x::LayerAttributes::default()
+                    };
                     let layer = x::Layer::new((w, h), attributes, encoding, channels);
                     let path = temp(&format!("{checked}.exr"));
                     x::Image::from_layer(layer).write().to_file(&path).unwrap();
