@@ -216,13 +216,9 @@ pub fn read_part(path: impl AsRef<Path>) -> Result<PartialFilm, PartFileError> {
 ///
 /// As [`read_part`].
 pub fn decode_part(bytes: &[u8], path: &Path) -> Result<PartialFilm, PartFileError> {
-    let corrupt = |what: String| PartFileError::Corrupt {
-        path: path.to_path_buf(),
-        what,
-    };
-    let truncated = |what: &str| PartFileError::Truncated {
-        path: path.to_path_buf(),
-        what: format!("{} bytes end {what}", bytes.len()),
+    let fault = Fault {
+        path,
+        len: bytes.len(),
     };
     let (h, stats_len) = parse_header(bytes, path)?;
     let (
@@ -243,13 +239,13 @@ pub fn decode_part(bytes: &[u8], path: &Path) -> Result<PartialFilm, PartFileErr
     );
     let stats = r
         .take(stats_len)
-        .ok_or_else(|| truncated("inside the statistics"))?;
+        .ok_or_else(|| fault.truncated("inside the statistics"))?;
     let stats = String::from_utf8(stats.to_vec())
-        .map_err(|_| corrupt("the statistics are not UTF-8".into()))?;
+        .map_err(|_| fault.corrupt("the statistics are not UTF-8".into()))?;
     let pixels = width as usize * height as usize;
     // At least a byte a pixel and the checksum: checked before the film is allocated.
     if bytes.len() - r.at < pixels + 8 {
-        return Err(truncated(&format!(
+        return Err(fault.truncated(&format!(
             "before the {pixels} pixels of a {width}×{height} film"
         )));
     }
@@ -261,9 +257,9 @@ pub fn decode_part(bytes: &[u8], path: &Path) -> Result<PartialFilm, PartFileErr
             match r.varint(body) {
                 Varint::Value(v) if max_bits == 128 || v >> max_bits == 0 => Ok(v),
                 Varint::Value(_) | Varint::TooLong => {
-                    Err(corrupt(format!("{}: a value out of range", at())))
+                    Err(fault.corrupt(format!("{}: a value out of range", at())))
                 }
-                Varint::End => Err(truncated(&format!("inside {}", at()))),
+                Varint::End => Err(fault.truncated(&format!("inside {}", at()))),
             }
         };
         let mut s = PixelSums {
@@ -283,21 +279,19 @@ pub fn decode_part(bytes: &[u8], path: &Path) -> Result<PartialFilm, PartFileErr
         sums.push(s);
     }
     if r.at != body {
-        return Err(corrupt(format!(
-            "{} bytes after the last pixel",
-            body - r.at
-        )));
+        return Err(fault.corrupt(format!("{} bytes after the last pixel", body - r.at)));
     }
     let mut h = Fnv::default();
     h.bytes(&bytes[..body]);
     let stored = u64::from_le_bytes(bytes[body..].try_into().unwrap_or_default());
     if h.0 != stored {
-        return Err(corrupt(format!(
+        return Err(fault.corrupt(format!(
             "checksum {stored:016x}, the bytes hash to {:016x}",
             h.0
         )));
     }
-    let film = Film::from_pixel_sums(width, height, sums).map_err(|e| corrupt(e.to_string()))?;
+    let film =
+        Film::from_pixel_sums(width, height, sums).map_err(|e| fault.corrupt(e.to_string()))?;
     Ok(PartialFilm {
         film,
         part,
@@ -349,42 +343,38 @@ pub fn read_part_header(path: impl AsRef<Path>) -> Result<PartHeader, PartFileEr
 
 /// The header of `bytes` and the length of the statistics after it.
 fn parse_header(bytes: &[u8], path: &Path) -> Result<(PartHeader, usize), PartFileError> {
-    let corrupt = |what: String| PartFileError::Corrupt {
-        path: path.to_path_buf(),
-        what,
-    };
-    let truncated = |what: &str| PartFileError::Truncated {
-        path: path.to_path_buf(),
-        what: format!("{} bytes end {what}", bytes.len()),
+    let fault = Fault {
+        path,
+        len: bytes.len(),
     };
     if bytes.len() < MAGIC.len() || &bytes[..MAGIC.len()] != MAGIC {
-        return Err(corrupt("no STRAHLPF magic at the start".into()));
+        return Err(fault.corrupt("no STRAHLPF magic at the start".into()));
     }
     let mut r = Reader { bytes, at: 8 };
     let header = "inside the header";
-    let version = r.u32().ok_or_else(|| truncated(header))?;
+    let version = r.u32().ok_or_else(|| fault.truncated(header))?;
     if version != VERSION {
-        return Err(corrupt(format!(
+        return Err(fault.corrupt(format!(
             "version {version}, this strahl reads version {VERSION}"
         )));
     }
-    let fingerprint = Fingerprint(r.u64().ok_or_else(|| truncated(header))?);
+    let fingerprint = Fingerprint(r.u64().ok_or_else(|| fault.truncated(header))?);
     let mut fields = [0u32; 4];
     for f in &mut fields {
-        *f = r.u32().ok_or_else(|| truncated(header))?;
+        *f = r.u32().ok_or_else(|| fault.truncated(header))?;
     }
     let [width, height, index, count] = fields;
-    let split = match r.take(1).ok_or_else(|| truncated(header))?[0] {
+    let split = match r.take(1).ok_or_else(|| fault.truncated(header))?[0] {
         0 => Split::Samples,
         1 => Split::Tiles,
-        s => return Err(corrupt(format!("split {s} (0 samples, 1 tiles)"))),
+        s => return Err(fault.corrupt(format!("split {s} (0 samples, 1 tiles)"))),
     };
-    let part = Part::new(index, count, split).map_err(|e| corrupt(e.to_string()))?;
-    let tile_size = r.u32().ok_or_else(|| truncated(header))?;
-    let stats_len = r.u32().ok_or_else(|| truncated(header))? as usize;
+    let part = Part::new(index, count, split).map_err(|e| fault.corrupt(e.to_string()))?;
+    let tile_size = r.u32().ok_or_else(|| fault.truncated(header))?;
+    let stats_len = r.u32().ok_or_else(|| fault.truncated(header))? as usize;
     let pixels = u64::from(width) * u64::from(height);
     if pixels == 0 || pixels > strahl_scene::MAX_PIXELS {
-        return Err(corrupt(format!(
+        return Err(fault.corrupt(format!(
             "{width}×{height} pixels is not between 1 and 2²⁸ pixels"
         )));
     }
@@ -397,6 +387,28 @@ fn parse_header(bytes: &[u8], path: &Path) -> Result<(PartHeader, usize), PartFi
         fingerprint,
     };
     Ok((header, stats_len))
+}
+
+/// The errors of reading the `len` bytes of the partial film at `path`.
+struct Fault<'a> {
+    path: &'a Path,
+    len: usize,
+}
+
+impl Fault<'_> {
+    fn corrupt(&self, what: String) -> PartFileError {
+        PartFileError::Corrupt {
+            path: self.path.to_path_buf(),
+            what,
+        }
+    }
+
+    fn truncated(&self, what: &str) -> PartFileError {
+        PartFileError::Truncated {
+            path: self.path.to_path_buf(),
+            what: format!("{} bytes end {what}", self.len),
+        }
+    }
 }
 
 /// A cursor over a partial film's bytes.
