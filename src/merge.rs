@@ -43,7 +43,8 @@ pub struct Merged {
     pub fingerprint: Fingerprint,
     /// How the render was split.
     pub split: Split,
-    /// Each merged part's file and statistics, in index order.
+    /// Each merged part's file and statistics, in the order they were added (index order
+    /// through [`merge_parts`] and `strahl merge`).
     pub parts: Vec<(PathBuf, String)>,
 }
 

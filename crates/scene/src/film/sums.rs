@@ -56,9 +56,8 @@ impl PixelSums {
     pub fn add_sample(&mut self, radiance: Vec3) {
         for (c, x) in radiance.to_array().into_iter().enumerate() {
             if x.abs() < SAMPLE_LIMIT {
-                let q = fixed(x);
-                self.sum[c] += i128::from(q);
-                let q = i128::from(q);
+                let q = i128::from(fixed(x));
+                self.sum[c] += q;
                 self.sum_sq[c] += ((q * q + (1 << 31)) >> 32) as u128;
             } else {
                 let bit = if x.is_nan() {
