@@ -211,6 +211,8 @@ fn solvers() {
         rows_computed: 0,
         form_factor_seconds: 0.0,
         solve_seconds: 0.0,
+        hierarchy: None,
+        indirect: None,
         unlit: None,
     };
     let reference = display(&as_solved(converged), &scene);

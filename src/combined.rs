@@ -48,8 +48,9 @@ impl std::fmt::Debug for IndirectLight {
 }
 
 impl IndirectLight {
-    /// The indirect light of `solved`. Without a form-factor matrix in it (progressive
-    /// refinement on demand), the matrix is computed with `radiosity`'s method.
+    /// The indirect light of `solved`: hierarchical radiosity's own ([`Solved::indirect`]), or
+    /// from the form-factor matrix. Without a matrix in it (progressive refinement on
+    /// demand), the matrix is computed with `radiosity`'s method.
     #[must_use]
     pub fn new(solved: &Solved, radiosity: &Radiosity) -> Self {
         Self::with_geometry(
@@ -63,30 +64,10 @@ impl IndirectLight {
     /// [`PatchMesh::primitives`] (the structure its form factors were computed with).
     fn with_geometry(solved: &Solved, radiosity: &Radiosity, geometry: Accelerator) -> Self {
         let mesh = solved.mesh.clone();
-        let computed;
-        let matrix = match &solved.form_factors {
-            Some(m) => m,
-            None => {
-                computed =
-                    FormFactors::new(&mesh, &geometry, radiosity.form_factors, radiosity.seed)
-                        .matrix();
-                &computed
-            }
+        let per_patch: Vec<Vec3> = match &solved.indirect {
+            Some(h) => h.iter().map(|h| *h / std::f32::consts::PI).collect(),
+            None => indirect(solved, radiosity, &geometry),
         };
-        let b = solved.display_radiosity();
-        let reflected: Vec<Vec3> = b.iter().zip(&mesh.emission).map(|(b, e)| *b - *e).collect();
-        let per_patch: Vec<Vec3> = matrix
-            .row_iter()
-            .map(|row| {
-                let h: Vec3 = row
-                    .col_indices()
-                    .iter()
-                    .zip(row.values())
-                    .map(|(&j, &f)| f * reflected[j])
-                    .sum();
-                h / std::f32::consts::PI
-            })
-            .collect();
         let vertex_ambient = mesh.vertex_values(&per_patch);
         let extent = mesh
             .positions
@@ -109,6 +90,43 @@ impl IndirectLight {
     pub fn mesh(&self) -> &PatchMesh {
         &self.mesh
     }
+}
+
+/// `H_ind / π` per patch from the solution's form-factor matrix (computed with `radiosity`'s
+/// method over `geometry` if the solution has none).
+fn indirect(solved: &Solved, radiosity: &Radiosity, geometry: &Accelerator) -> Vec<Vec3> {
+    let computed;
+    let matrix = match &solved.form_factors {
+        Some(m) => m,
+        None => {
+            computed = FormFactors::new(
+                &solved.mesh,
+                geometry,
+                radiosity.form_factors,
+                radiosity.seed,
+            )
+            .matrix();
+            &computed
+        }
+    };
+    let b = solved.display_radiosity();
+    let reflected: Vec<Vec3> = b
+        .iter()
+        .zip(&solved.mesh.emission)
+        .map(|(b, e)| *b - *e)
+        .collect();
+    matrix
+        .row_iter()
+        .map(|row| {
+            let h: Vec3 = row
+                .col_indices()
+                .iter()
+                .zip(row.values())
+                .map(|(&j, &f)| f * reflected[j])
+                .sum();
+            h / std::f32::consts::PI
+        })
+        .collect()
 }
 
 impl Ambient for IndirectLight {
@@ -172,6 +190,12 @@ impl RadiosityTrace {
         let mesh = self.radiosity.mesh(scene)?;
         let patches = Accelerator::new(mesh.primitives());
         let solved = self.radiosity.solve(mesh, &patches)?;
+        // Hierarchical radiosity solves on the input polygons and returns its leaves.
+        let patches = if solved.hierarchy.is_some() {
+            Accelerator::new(solved.mesh.primitives())
+        } else {
+            patches
+        };
         let indirect = IndirectLight::with_geometry(&solved, &self.radiosity, patches);
         let radiosity_seconds = t.elapsed().as_secs_f64();
         let geometry = crate::geometry_of(scene);

@@ -336,6 +336,25 @@ pub(crate) struct RenderArgs {
     /// Radiosity: do not average Fᵢⱼ for reciprocity (progressive then computes rows on demand).
     #[arg(long)]
     pub(crate) no_reciprocity: bool,
+    /// Radiosity: hierarchical radiosity (quadtrees of the scene's faces, links refined by an
+    /// error estimate, faces cut along contact lines) instead of a uniform mesh.
+    #[arg(long)]
+    pub(crate) hierarchical: bool,
+    /// Hierarchical radiosity: the error a link may cause at its receiver, relative to the
+    /// mean emitted exitance [default: 0.1].
+    #[arg(long, value_parser = positive)]
+    pub(crate) hr_tolerance: Option<f32>,
+    /// Hierarchical radiosity: the error a link may cause by its source's variation
+    /// [default: 0.005].
+    #[arg(long, value_parser = positive)]
+    pub(crate) hr_source_tolerance: Option<f32>,
+    /// Hierarchical radiosity: the smallest element, a fraction of the surface area
+    /// [default: 2⁻¹⁶].
+    #[arg(long, value_parser = positive)]
+    pub(crate) hr_min_area: Option<f32>,
+    /// Hierarchical radiosity: do not cut faces along contact lines.
+    #[arg(long)]
+    pub(crate) no_contact_lines: bool,
     /// Radiosity: write the solved mesh with vertex colours as PLY.
     #[arg(long, value_name = "FILE.ply")]
     pub(crate) radiosity_out: Option<PathBuf>,
@@ -386,6 +405,11 @@ impl RenderArgs {
             ("--tolerance", self.tolerance.is_some()),
             ("--max-iterations", self.max_iterations.is_some()),
             ("--no-reciprocity", self.no_reciprocity),
+            ("--hierarchical", self.hierarchical),
+            ("--hr-tolerance", self.hr_tolerance.is_some()),
+            ("--hr-source-tolerance", self.hr_source_tolerance.is_some()),
+            ("--hr-min-area", self.hr_min_area.is_some()),
+            ("--no-contact-lines", self.no_contact_lines),
             ("--radiosity-out", self.radiosity_out.is_some()),
         ]
         .into_iter()

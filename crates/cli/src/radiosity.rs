@@ -6,7 +6,9 @@ use std::time::Instant;
 
 use strahl::combined::RadiosityTrace;
 use strahl::radiosity::display::{self, write_ply};
-use strahl::radiosity::{FormFactorMethod, Meshing, Radiosity, Settings, Solved, Solver};
+use strahl::radiosity::{
+    FormFactorMethod, Hierarchical, Meshing, Radiosity, Settings, Solved, Solver,
+};
 use strahl::raster::Pipeline as Raster;
 use strahl::sampling::PixelPattern;
 use strahl::scene::{Part, Scene};
@@ -48,6 +50,39 @@ fn config(a: &RenderArgs) -> Result<Radiosity, Failure> {
             )));
         }
     }
+    let uniform_only = [
+        ("--patch-area", a.patch_area.is_some()),
+        ("--patches", a.patches.is_some()),
+        ("--form-factors", a.form_factors.is_some()),
+        ("--hemicube-resolution", a.hemicube_resolution.is_some()),
+        ("--ff-rays", a.ff_rays.is_some()),
+        ("--raycast-emitters", a.raycast_emitters),
+        ("--ff-points", a.ff_points.is_some()),
+        ("--solver", a.solver.is_some()),
+        ("--no-reciprocity", a.no_reciprocity),
+    ];
+    let hierarchical_only = [
+        ("--hr-tolerance", a.hr_tolerance.is_some()),
+        ("--hr-source-tolerance", a.hr_source_tolerance.is_some()),
+        ("--hr-min-area", a.hr_min_area.is_some()),
+        ("--no-contact-lines", a.no_contact_lines),
+    ];
+    if let Some((flag, _)) = uniform_only.iter().find(|f| a.hierarchical && f.1) {
+        return Err(Failure(format!(
+            "{flag} sets the uniform mesh, not --hierarchical radiosity"
+        )));
+    }
+    if let Some((flag, _)) = hierarchical_only.iter().find(|f| !a.hierarchical && f.1) {
+        return Err(Failure(format!("{flag} needs --hierarchical")));
+    }
+    let h = Hierarchical::default();
+    let hierarchical = a.hierarchical.then(|| Hierarchical {
+        tolerance: a.hr_tolerance.unwrap_or(h.tolerance),
+        source_tolerance: a.hr_source_tolerance.unwrap_or(h.source_tolerance),
+        min_area: a.hr_min_area.unwrap_or(h.min_area),
+        contact_lines: !a.no_contact_lines,
+        ..h
+    });
     // Every flag not given keeps the library's default (`Radiosity::default()`).
     let d = Radiosity::default();
     let default_rays = match d.form_factors {
@@ -95,6 +130,7 @@ fn config(a: &RenderArgs) -> Result<Radiosity, Failure> {
                 }),
         },
         seed: a.seed,
+        hierarchical,
     })
 }
 
@@ -135,7 +171,7 @@ fn stats_json(
          \"tolerance\": {}, \"max_iterations\": {}, \"rows_computed\": {}, \
          \"form_factor_seconds\": {}, \"solve_seconds\": {}, \"render_seconds\": {render_seconds}, \
          \"wall_seconds\": {wall}, \"iterations\": {}, \"converged\": {}, \"residual\": {}, \
-         \"history\": [{history}], \"unlit\": {}{extra}}}\n",
+         \"history\": [{history}], \"unlit\": {}{}{extra}}}\n",
         a.pipeline.name(),
         json_str(name),
         a.spp(),
@@ -152,6 +188,42 @@ fn stats_json(
         s.solution.converged,
         s.solution.history.last().map_or(0.0, |i| i.residual),
         crate::unlit_json(s.unlit),
+        hierarchy_json(r, s),
+    )
+}
+
+/// `, "hierarchy": {…}` for hierarchical radiosity (settings, sizes and passes), else nothing.
+fn hierarchy_json(r: &Radiosity, s: &Solved) -> String {
+    let (Some(h), Some(st)) = (&r.hierarchical, &s.hierarchy) else {
+        return String::new();
+    };
+    let passes: Vec<String> = st
+        .passes
+        .iter()
+        .map(|p| {
+            format!(
+                "{{\"elements\": {}, \"leaves\": {}, \"links\": {}, \"evaluated\": {}, \"rays\": {},                  \"refine_seconds\": {}, \"solve_seconds\": {}, \"sweeps\": {}}}",
+                p.elements, p.leaves, p.links, p.evaluated, p.rays, p.refine_seconds,
+                p.solve_seconds, p.sweeps
+            )
+        })
+        .collect();
+    format!(
+        ", \"hierarchy\": {{\"tolerance\": {}, \"source_tolerance\": {}, \"min_area\": {},          \"max_level\": {}, \"points\": {}, \"visibility_rays\": {}, \"contact_lines\": {},          \"roots\": {}, \"elements\": {}, \"leaves\": {}, \"links\": {}, \"levels\": {},          \"refinement_passes\": {}, \"passes\": [{}]}}",
+        h.tolerance,
+        h.source_tolerance,
+        h.min_area,
+        h.max_level,
+        h.points,
+        h.visibility_rays,
+        h.contact_lines,
+        st.roots,
+        st.elements,
+        st.leaves,
+        st.links,
+        st.levels,
+        st.passes.len(),
+        passes.join(", ")
     )
 }
 
@@ -189,13 +261,26 @@ pub(crate) fn run(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
     }
     let (w, h) = (scene.camera().width(), scene.camera().height());
     eprintln!(
-        "wrote {} ({w}×{h}, radiosity): {} patches, form factors ({}) {:.2} s, solve ({:?}) \
+        "wrote {} ({w}×{h}, radiosity): {} patches, {} {:.2} s, solve ({:?}) \
          {:.3} s, {} iterations, residual {:.1e}{}, total {wall:.2} s",
         a.out.display(),
         solved.mesh.len(),
-        radiosity.form_factors.name(),
+        match &solved.hierarchy {
+            Some(h) => format!(
+                "hierarchical ({} leaves, {} links, {} levels, {} passes)",
+                h.leaves,
+                h.links,
+                h.levels,
+                h.passes.len()
+            ),
+            None => format!("form factors ({})", radiosity.form_factors.name()),
+        },
         solved.form_factor_seconds,
-        radiosity.settings.solver,
+        if radiosity.hierarchical.is_some() {
+            Solver::GaussSeidel
+        } else {
+            radiosity.settings.solver
+        },
         solved.solve_seconds,
         solved.solution.history.len().saturating_sub(1),
         solved.solution.history.last().map_or(0.0, |i| i.residual),

@@ -222,3 +222,68 @@ intensity = [10, 10, 10]
         "{err}"
     );
 }
+
+/// `--hierarchical`: both radiosity pipelines run it, `--stats` reports the hierarchy, and the
+/// uniform mesh's flags (and the hierarchical ones without it) are one-line errors.
+#[test]
+fn hierarchical_radiosity() {
+    let d = dir("radiosity-hierarchical");
+    let size = ["--width", "16", "--height", "16"];
+    for pipeline in ["radiosity", "radiosity-trace"] {
+        let args = [
+            &["render", "--pipeline", pipeline, "--hierarchical"][..],
+            &size,
+            &[
+                "--hr-min-area",
+                "0.001",
+                "--out",
+                "h.png",
+                "--stats",
+                "h.json",
+            ],
+        ]
+        .concat();
+        let o = ok(&d, &args);
+        assert!(stderr(&o).contains("wrote h.png"), "{}", stderr(&o));
+        let s = json(&d.join("h.json"));
+        let h = &s["hierarchy"];
+        assert_eq!(h["contact_lines"], true);
+        assert!(h["roots"].as_u64().unwrap() >= 29, "{h}");
+        assert!(h["leaves"].as_u64().unwrap() > h["roots"].as_u64().unwrap());
+        assert!(h["links"].as_u64().unwrap() > 0);
+        assert!(h["levels"].as_u64().unwrap() > 1);
+        let passes = h["passes"].as_array().expect("passes");
+        assert_eq!(
+            passes.len() as u64,
+            h["refinement_passes"].as_u64().unwrap()
+        );
+        assert!(!s["history"].as_array().expect("history").is_empty());
+        if pipeline == "radiosity" {
+            assert_eq!(s["converged"], true);
+        }
+    }
+    for (args, needle) in [
+        (
+            &[
+                "render",
+                "--pipeline",
+                "radiosity",
+                "--hierarchical",
+                "--patches",
+                "9",
+            ][..],
+            "--patches sets the uniform mesh, not --hierarchical radiosity",
+        ),
+        (
+            &["render", "--pipeline", "radiosity", "--hr-tolerance", "0.1"],
+            "--hr-tolerance needs --hierarchical",
+        ),
+        (
+            &["render", "--pipeline", "phong", "--hierarchical"],
+            "--hierarchical needs --pipeline radiosity or radiosity-trace, not --pipeline phong",
+        ),
+    ] {
+        let err = one_line_error(&strahl(&d, args));
+        assert!(err.contains(needle), "{err}");
+    }
+}

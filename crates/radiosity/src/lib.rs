@@ -17,10 +17,13 @@
 //!    item buffer) or [`raycast`] — into a sparse matrix, reciprocity checked or enforced;
 //! 3. [`solve`]: Jacobi, Gauss–Seidel (gathering) or progressive refinement (shooting, with
 //!    rows on demand and the ambient term), each with a residual history;
-//! 4. [`display`]: vertex radiosities for Gouraud display through the rasterizer's baked
+//! 4. or, in place of 1–3, [`hierarchy`]: hierarchical radiosity ([`Hierarchical`]), links
+//!    between the elements of each face's quadtree at the level an error estimate accepts,
+//!    faces cut along contact lines;
+//! 5. [`display`]: vertex radiosities for Gouraud display through the rasterizer's baked
 //!    shading (the lecture's "radiosity + Gouraud + z-buffer"), and PLY export.
 //!
-//! [`Radiosity`] is the configuration that runs all four.
+//! [`Radiosity`] is the configuration that runs them.
 //!
 //! ```
 //! use strahl_geometry::PrimitiveList;
@@ -53,6 +56,7 @@ pub mod closed_form;
 pub mod display;
 pub mod form_factor;
 pub mod hemicube;
+pub mod hierarchy;
 pub mod mesh;
 mod radiosity;
 pub mod raycast;
@@ -62,6 +66,8 @@ pub mod solve;
 pub use form_factor::{
     FormFactorMethod, FormFactors, enforce_reciprocity, reciprocity_error, row_sums,
 };
+#[doc(inline)]
+pub use hierarchy::Hierarchical;
 #[doc(inline)]
 pub use mesh::{Meshing, Patch, PatchMesh};
 pub use radiosity::{Radiosity, Solved};
@@ -99,6 +105,14 @@ pub enum RadiosityError {
     /// The solver rejected the system.
     #[error(transparent)]
     Solve(#[from] SolveError),
+    /// A setting of [`Hierarchical`] out of range.
+    #[error("hierarchical radiosity: {field} = {value} is out of range (see Hierarchical's docs)")]
+    Hierarchical {
+        /// The field.
+        field: &'static str,
+        /// Its value.
+        value: f32,
+    },
     /// The display pipeline failed.
     #[error("display: {0}")]
     Display(String),

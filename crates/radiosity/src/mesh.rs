@@ -80,6 +80,7 @@ use strahl_scene::{Mesh, ObjectDesc, Scene, Shape};
 use crate::RadiosityError;
 
 mod average;
+mod contact;
 
 use average::{Face, Surface};
 
@@ -185,6 +186,33 @@ impl PatchMesh {
                 "max_edge must be finite and positive, got {h}"
             )));
         }
+        Self::build(scene, h)
+    }
+
+    /// One patch per face: each quad and triangle of the scene's meshes as it is, spheres
+    /// tessellated ([`PatchMesh::new`] with no limit on the patch size), and each face cut
+    /// along the lines where another surface stands on it (D0 discontinuity meshing: the
+    /// contact lines of [`crate::hierarchy`]) when `contact_lines` is set. The input
+    /// polygons of hierarchical radiosity.
+    ///
+    /// # Errors
+    /// As [`PatchMesh::new`], but for the meshing errors.
+    pub fn faces(scene: &Scene, contact_lines: bool) -> Result<Self, RadiosityError> {
+        let faces = Self::build(scene, f32::INFINITY)?;
+        if !contact_lines {
+            return Ok(faces);
+        }
+        let extent = faces
+            .positions
+            .iter()
+            .fold(strahl_geometry::Aabb::EMPTY, |b, p| b.grow(*p))
+            .extent()
+            .length();
+        Ok(contact::split(&faces, 1e-5 * extent).0)
+    }
+
+    /// [`PatchMesh::new`] with patches of at most `h` a side (`h` may be infinite).
+    fn build(scene: &Scene, h: f32) -> Result<Self, RadiosityError> {
         let mut mesh = Self {
             positions: Vec::new(),
             patches: Vec::new(),
@@ -379,7 +407,7 @@ impl PatchMesh {
         Ok(())
     }
 
-    fn push(&mut self, object: u32, tri: [u32; 3], fourth: Option<u32>) {
+    pub(crate) fn push(&mut self, object: u32, tri: [u32; 3], fourth: Option<u32>) {
         let p = |i: u32| self.positions[i as usize];
         let (a, b, c) = (p(tri[0]), p(tri[1]), p(tri[2]));
         let (corners, quad, cross, area, centre) = match fourth {

@@ -9,6 +9,7 @@ use strahl_scene::{Scene, Unlit};
 
 use crate::RadiosityError;
 use crate::form_factor::{FormFactorMethod, FormFactors, enforce_reciprocity};
+use crate::hierarchy::{self, Hierarchical, Stats};
 use crate::mesh::{Meshing, PatchMesh};
 use crate::solve::{Settings, Solution, Solver, System, shoot, solve};
 
@@ -28,8 +29,13 @@ pub struct Radiosity {
     pub reciprocity: bool,
     /// The solver, its tolerance and iteration limit.
     pub settings: Settings,
-    /// The seed of the ray-cast form factors.
+    /// The seed of the ray-cast form factors (and of hierarchical radiosity's shadow rays).
     pub seed: u64,
+    /// Hierarchical radiosity instead of a uniform mesh ([`crate::hierarchy`]): `meshing`,
+    /// `form_factors`, `reciprocity` and the `solver` of `settings` are then not used (the
+    /// input polygons are the scene's faces, the links' form factors analytic with ray-cast
+    /// visibility, the solve Gauss–Seidel to `settings`' tolerance in every pass).
+    pub hierarchical: Option<Hierarchical>,
 }
 
 impl Default for Radiosity {
@@ -48,6 +54,7 @@ impl Default for Radiosity {
                 max_iterations: 200,
             },
             seed: 0,
+            hierarchical: None,
         }
     }
 }
@@ -62,12 +69,20 @@ pub struct Solved {
     /// The form-factor matrix (`None` for progressive refinement, which computes only the
     /// shooters' rows).
     pub form_factors: Option<CsrMatrix<f32>>,
-    /// Form-factor rows computed (all of them, except for progressive refinement on demand).
+    /// Form-factor rows computed (all of them, except for progressive refinement on demand;
+    /// none for hierarchical radiosity, whose links are counted in [`Solved::hierarchy`]).
     pub rows_computed: usize,
-    /// Seconds spent on form factors.
+    /// Seconds spent on form factors (for hierarchical radiosity: on everything but the
+    /// solves, i.e. refinement, links and the display mesh).
     pub form_factor_seconds: f64,
     /// Seconds spent solving (for progressive refinement, shooting minus its form factors).
     pub solve_seconds: f64,
+    /// For hierarchical radiosity, the hierarchy's size and passes.
+    pub hierarchy: Option<Stats>,
+    /// For hierarchical radiosity, each patch's irradiance from reflected light `Σ F (B − E)`
+    /// (gathered over its leaf's links; without it, radiosity + ray tracing computes it from
+    /// the form-factor matrix).
+    pub indirect: Option<Vec<Vec3>>,
     /// Set when no patch emits ([`Scene::unlit`] with
     /// [`LightUse::Emitters`](strahl_scene::LightUse::Emitters)): every
     /// radiosity is 0 and the image is black but for the background.
@@ -75,12 +90,16 @@ pub struct Solved {
 }
 
 impl Radiosity {
-    /// Meshes `scene` ([`PatchMesh::new`]).
+    /// Meshes `scene` ([`PatchMesh::new`]); for hierarchical radiosity, its input polygons
+    /// ([`PatchMesh::faces`]).
     ///
     /// # Errors
     /// As [`PatchMesh::new`].
     pub fn mesh(&self, scene: &Scene) -> Result<PatchMesh, RadiosityError> {
-        PatchMesh::new(scene, &self.meshing)
+        match &self.hierarchical {
+            Some(h) => PatchMesh::faces(scene, h.contact_lines),
+            None => PatchMesh::new(scene, &self.meshing),
+        }
     }
 
     /// Computes form factors over `geometry` (the triangles of [`PatchMesh::primitives`]) and
@@ -94,6 +113,23 @@ impl Radiosity {
         geometry: &dyn Intersect,
     ) -> Result<Solved, RadiosityError> {
         let unlit = unlit(&mesh);
+        if let Some(h) = &self.hierarchical {
+            let t = Instant::now();
+            let solved = hierarchy::solve(&mesh, geometry, h, &self.settings, self.seed)?;
+            let seconds = t.elapsed().as_secs_f64();
+            let solve_seconds: f64 = solved.stats.passes.iter().map(|p| p.solve_seconds).sum();
+            return Ok(Solved {
+                rows_computed: 0,
+                mesh: solved.mesh,
+                solution: solved.solution,
+                form_factors: None,
+                form_factor_seconds: seconds - solve_seconds,
+                solve_seconds,
+                hierarchy: Some(solved.stats),
+                indirect: Some(solved.indirect),
+                unlit,
+            });
+        }
         let ff = FormFactors::new(&mesh, geometry, self.form_factors, self.seed);
         let areas: Vec<f32> = mesh.patches.iter().map(|p| p.area).collect();
         if self.settings.solver == Solver::Progressive && !self.reciprocity {
@@ -126,6 +162,8 @@ impl Radiosity {
                 rows_computed: rows,
                 form_factor_seconds: ff_seconds,
                 solve_seconds: total - ff_seconds,
+                hierarchy: None,
+                indirect: None,
                 unlit,
             });
         }
@@ -154,6 +192,8 @@ impl Radiosity {
             form_factors: Some(matrix),
             form_factor_seconds: ff_seconds,
             solve_seconds,
+            hierarchy: None,
+            indirect: None,
             unlit,
         })
     }

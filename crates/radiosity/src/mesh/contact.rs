@@ -1,0 +1,297 @@
+//! D0 discontinuity meshing: faces cut along the segments where another surface stands on
+//! them (the lines of [`crate::hierarchy`]'s module docs, "Contact lines").
+
+use glam::DVec3;
+#[cfg(test)]
+use glam::Vec3;
+
+use super::PatchMesh;
+
+/// `mesh` (one patch per face) with every patch cut along its contact segments into convex
+/// pieces, each a triangle or a quad; `tolerance` is the distance (scene units) within which
+/// an edge counts as lying in a patch's plane. The second value is the patch of `mesh` each
+/// new patch came from, and the third the number of segments found.
+pub(crate) fn split(mesh: &PatchMesh, tolerance: f32) -> (PatchMesh, Vec<u32>, usize) {
+    let tol = f64::from(tolerance);
+    let polygons: Vec<Vec<DVec3>> = (0..mesh.len())
+        .map(|i| mesh.polygon(i).iter().map(|v| v.as_dvec3()).collect())
+        .collect();
+    let mut out = PatchMesh {
+        positions: Vec::new(),
+        patches: Vec::new(),
+        reflectance: Vec::new(),
+        emission: Vec::new(),
+        object_vertices: Vec::new(),
+        point_lights: mesh.point_lights,
+    };
+    let (mut origin, mut found) = (Vec::new(), 0);
+    for (object, range) in mesh.object_vertices.iter().enumerate() {
+        let start = out.positions.len() as u32;
+        for (p, patch) in mesh.patches.iter().enumerate() {
+            if patch.object as usize != object {
+                continue;
+            }
+            let n = patch.normal.as_dvec3();
+            let segments = segments(&polygons, p, n, tol);
+            found += segments.len();
+            let mut pieces = vec![polygons[p].clone()];
+            for (a, b) in segments {
+                let m = n.cross(b - a).normalize();
+                let mut next = Vec::with_capacity(pieces.len() + 1);
+                for piece in pieces {
+                    if clip(&piece, n, a, b).is_some_and(|(s, t)| (t - s) * (b - a).length() > tol)
+                        && piece.iter().any(|v| m.dot(*v - a) > tol)
+                        && piece.iter().any(|v| m.dot(*v - a) < -tol)
+                    {
+                        let (pos, neg) = cut(&piece, |v| m.dot(v - a));
+                        next.extend([pos, neg].into_iter().filter(|q| q.len() >= 3));
+                    } else {
+                        next.push(piece);
+                    }
+                }
+                pieces = next;
+            }
+            for piece in pieces {
+                let piece = simplified(&piece, n, tol);
+                if piece.len() < 3 {
+                    continue;
+                }
+                for part in convex_parts(piece.len()) {
+                    let base = out.positions.len() as u32;
+                    out.positions
+                        .extend(part.iter().map(|&k| piece[k].as_vec3()));
+                    let fourth = (part.len() == 4).then_some(base + 3);
+                    out.push(patch.object, [base, base + 1, base + 2], fourth);
+                    out.reflectance.push(mesh.reflectance[p]);
+                    out.emission.push(mesh.emission[p]);
+                    origin.push(p as u32);
+                }
+            }
+        }
+        let _ = range;
+        out.object_vertices.push(start..out.positions.len() as u32);
+    }
+    (out, origin, found)
+}
+
+/// The segments where another patch touches patch `p` (normal `n`) from its front: an edge of
+/// the other patch lying in `p`'s plane, the rest of that patch in front, clipped to `p`.
+fn segments(polygons: &[Vec<DVec3>], p: usize, n: DVec3, tol: f64) -> Vec<(DVec3, DVec3)> {
+    let own = &polygons[p];
+    let d = n.dot(own[0]);
+    let (lo, hi) = bounds(own);
+    let mut out = Vec::new();
+    for (q, other) in polygons.iter().enumerate() {
+        let (olo, ohi) = bounds(other);
+        if q == p || (olo - hi).max_element() > tol || (lo - ohi).max_element() > tol {
+            continue;
+        }
+        let dist: Vec<f64> = other.iter().map(|v| n.dot(*v) - d).collect();
+        if dist.iter().any(|&h| h < -tol) || dist.iter().all(|&h| h <= tol) {
+            continue;
+        }
+        for k in 0..other.len() {
+            let l = (k + 1) % other.len();
+            if dist[k].abs() > tol || dist[l].abs() > tol {
+                continue;
+            }
+            let (a, b) = (other[k] - dist[k] * n, other[l] - dist[l] * n);
+            if let Some((s, t)) = clip(own, n, a, b)
+                && (t - s) * (b - a).length() > tol
+            {
+                out.push((a + s * (b - a), a + t * (b - a)));
+            }
+        }
+    }
+    out
+}
+
+fn bounds(polygon: &[DVec3]) -> (DVec3, DVec3) {
+    polygon.iter().fold(
+        (DVec3::splat(f64::INFINITY), DVec3::splat(f64::NEG_INFINITY)),
+        |(lo, hi), v| (lo.min(*v), hi.max(*v)),
+    )
+}
+
+/// The parameter range `[s, t]` of the segment `a b` inside the convex polygon (counter-
+/// clockwise about `n`), if any (Cyrus–Beck).
+fn clip(polygon: &[DVec3], n: DVec3, a: DVec3, b: DVec3) -> Option<(f64, f64)> {
+    let (mut s, mut t) = (0.0_f64, 1.0_f64);
+    for k in 0..polygon.len() {
+        let (p, q) = (polygon[k], polygon[(k + 1) % polygon.len()]);
+        let inward = n.cross(q - p);
+        let (start, rate) = (inward.dot(a - p), inward.dot(b - a));
+        if rate.abs() < 1e-300 {
+            if start < 0.0 {
+                return None;
+            }
+        } else if rate > 0.0 {
+            s = s.max(-start / rate);
+        } else {
+            t = t.min(-start / rate);
+        }
+    }
+    (s < t).then_some((s, t))
+}
+
+/// The convex `polygon` cut by the line where `side` is zero: the part where it is positive,
+/// and the rest.
+fn cut(polygon: &[DVec3], side: impl Fn(DVec3) -> f64) -> (Vec<DVec3>, Vec<DVec3>) {
+    let (mut pos, mut neg) = (Vec::new(), Vec::new());
+    for k in 0..polygon.len() {
+        let (p, q) = (polygon[k], polygon[(k + 1) % polygon.len()]);
+        let (sp, sq) = (side(p), side(q));
+        if sp >= 0.0 {
+            pos.push(p);
+        }
+        if sp <= 0.0 {
+            neg.push(p);
+        }
+        if (sp > 0.0 && sq < 0.0) || (sp < 0.0 && sq > 0.0) {
+            let x = p + (q - p) * (sp / (sp - sq));
+            pos.push(x);
+            neg.push(x);
+        }
+    }
+    (pos, neg)
+}
+
+/// `polygon` without repeated vertices and vertices on a straight line through their
+/// neighbours (within `tol`).
+fn simplified(polygon: &[DVec3], n: DVec3, tol: f64) -> Vec<DVec3> {
+    let mut v: Vec<DVec3> = polygon.to_vec();
+    loop {
+        let len = v.len();
+        let drop = (0..len).find(|&k| {
+            let (p, c, q) = (v[(k + len - 1) % len], v[k], v[(k + 1) % len]);
+            let base = (q - p).length();
+            base <= tol || (c - p).cross(q - c).dot(n).abs() <= tol * base
+        });
+        match drop {
+            Some(k) if len > 3 => {
+                v.remove(k);
+            }
+            _ => return v,
+        }
+    }
+}
+
+/// A convex polygon of `len` vertices as a fan of quads (and one triangle if `len` is odd):
+/// the vertex indices of each part.
+fn convex_parts(len: usize) -> Vec<Vec<usize>> {
+    let mut parts = Vec::new();
+    let mut k = 1;
+    while k + 1 < len {
+        if k + 2 < len {
+            parts.push(vec![0, k, k + 1, k + 2]);
+            k += 2;
+        } else {
+            parts.push(vec![0, k, k + 1]);
+            k += 1;
+        }
+    }
+    parts
+}
+
+/// The patch's polygon area, for tests.
+#[cfg(test)]
+fn area(polygon: &[Vec3]) -> f32 {
+    (1..polygon.len() - 1)
+        .map(|k| {
+            0.5 * (polygon[k] - polygon[0])
+                .cross(polygon[k + 1] - polygon[0])
+                .length()
+        })
+        .sum()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::Meshing;
+    use strahl_scene::presets;
+
+    /// The Cornell box's floor is cut along the eight base edges of the two blocks: every
+    /// piece lies wholly inside or wholly outside each block's footprint, and the pieces'
+    /// areas add up to the floor's.
+    #[test]
+    fn cornell_floor_follows_the_blocks() {
+        let scene = presets::cornell_box();
+        let faces = PatchMesh::build(&scene, f32::INFINITY).expect("meshes");
+        let (split, origin, found) = split(&faces, 1e-3);
+        assert!(found >= 8, "{found} contact segments");
+        let floor = scene
+            .objects()
+            .iter()
+            .position(|o| o.name == "floor")
+            .expect("floor") as u32;
+        let before: f32 = (0..faces.len())
+            .filter(|&i| faces.patches[i].object == floor)
+            .map(|i| faces.patches[i].area)
+            .sum();
+        let pieces: Vec<usize> = (0..split.len())
+            .filter(|&i| split.patches[i].object == floor)
+            .collect();
+        let after: f32 = pieces.iter().map(|&i| area(&split.polygon(i))).sum();
+        assert!(
+            (after / before - 1.0).abs() < 1e-5,
+            "{after} against {before}"
+        );
+        assert!(pieces.len() > 2);
+        assert!(origin.iter().all(|&o| (o as usize) < faces.len()));
+        // Each block's footprint: its faces' vertices at y = 0, a convex quad.
+        for block in ["short_block", "tall_block"] {
+            let k = scene
+                .objects()
+                .iter()
+                .position(|o| o.name == block)
+                .expect("block");
+            let r = faces.object_vertices[k].clone();
+            let base: Vec<Vec3> = faces.positions[r.start as usize..r.end as usize]
+                .iter()
+                .filter(|p| p.y.abs() < 1e-3)
+                .copied()
+                .collect();
+            let c = base.iter().copied().sum::<Vec3>() / base.len() as f32;
+            let inside = |x: Vec3| {
+                // Inside the convex hull of the base points: within the ring of points sorted
+                // by angle about the centre.
+                let mut ring = base.clone();
+                ring.sort_by(|a, b| {
+                    (a.z - c.z)
+                        .atan2(a.x - c.x)
+                        .total_cmp(&(b.z - c.z).atan2(b.x - c.x))
+                });
+                ring.dedup_by(|a, b| (*a - *b).length() < 1e-3);
+                (0..ring.len()).all(|k| {
+                    let (p, q) = (ring[k], ring[(k + 1) % ring.len()]);
+                    (q - p).cross(x - p).y.signum() == (q - p).cross(c - p).y.signum()
+                })
+            };
+            for &i in &pieces {
+                let poly = split.polygon(i);
+                let centre = poly.iter().copied().sum::<Vec3>() / poly.len() as f32;
+                let centre_in = inside(centre);
+                for v in &poly {
+                    // A vertex strictly inside the footprint belongs to an inside piece.
+                    let pulled = centre + 0.999 * (*v - centre);
+                    assert_eq!(inside(pulled), centre_in, "{block}: piece {i} straddles");
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn a_face_nothing_touches_is_kept() {
+        let scene = presets::cornell_box();
+        let faces = PatchMesh::new(&scene, &Meshing::MaxEdge(1e9)).expect("meshes");
+        let (split, _, _) = split(&faces, 1e-3);
+        let back = scene
+            .objects()
+            .iter()
+            .position(|o| o.name == "back_wall")
+            .expect("back wall") as u32;
+        let count = |m: &PatchMesh| m.patches.iter().filter(|p| p.object == back).count();
+        assert_eq!(count(&split), count(&faces));
+    }
+}
