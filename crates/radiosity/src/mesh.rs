@@ -211,16 +211,21 @@ impl PatchMesh {
         Ok(contact::split(&faces, 1e-5 * extent).0)
     }
 
-    /// [`PatchMesh::new`] with patches of at most `h` a side (`h` may be infinite).
-    fn build(scene: &Scene, h: f32) -> Result<Self, RadiosityError> {
-        let mut mesh = Self {
+    /// No patches, and the count of the scene's point lights.
+    pub(crate) fn empty(point_lights: usize) -> Self {
+        Self {
             positions: Vec::new(),
             patches: Vec::new(),
             reflectance: Vec::new(),
             emission: Vec::new(),
             object_vertices: Vec::new(),
-            point_lights: scene.lights().len(),
-        };
+            point_lights,
+        }
+    }
+
+    /// [`PatchMesh::new`] with patches of at most `h` a side (`h` may be infinite).
+    fn build(scene: &Scene, h: f32) -> Result<Self, RadiosityError> {
+        let mut mesh = Self::empty(scene.lights().len());
         for (index, object) in scene.objects().iter().enumerate() {
             let material = scene.material(object.material);
             let name = &object.name;

@@ -32,10 +32,13 @@ use crate::mesh::PatchMesh;
 #[must_use]
 pub fn patch_point(mesh: &PatchMesh, i: usize, u: Vec2) -> Vec3 {
     let p = &mesh.patches[i];
-    let v = |k: usize| mesh.positions[p.corners[k] as usize];
-    let (a, b, c) = (v(0), v(1), v(2));
-    let (tri, u) = if p.quad {
-        let d = v(3);
+    polygon_point(p.corners.map(|c| mesh.positions[c as usize]), p.quad, u)
+}
+
+/// [`patch_point`] for the corners of a triangle (the fourth ignored) or quad.
+pub(crate) fn polygon_point(v: [Vec3; 4], quad: bool, u: Vec2) -> Vec3 {
+    let [a, b, c, d] = v;
+    let (tri, u) = if quad {
         let a0 = (b - a).cross(c - a).length();
         let a1 = (c - a).cross(d - a).length();
         let split = a0 / (a0 + a1).max(f32::MIN_POSITIVE);

@@ -11,14 +11,7 @@ use crate::mesh::PatchMesh;
 /// The display mesh of `trees` and, per display patch, the number of its leaf in the trees'
 /// leaf order (tree by tree, element order).
 pub(super) fn mesh(trees: &[Tree], objects: usize, point_lights: usize) -> (PatchMesh, Vec<u32>) {
-    let mut out = PatchMesh {
-        positions: Vec::new(),
-        patches: Vec::new(),
-        reflectance: Vec::new(),
-        emission: Vec::new(),
-        object_vertices: Vec::new(),
-        point_lights,
-    };
+    let mut out = PatchMesh::empty(point_lights);
     let mut leaf_of = Vec::new();
     let mut pending: Vec<Pending> = Vec::new();
     // Leaf numbers in the flat order, per tree.

@@ -2,7 +2,6 @@
 //! gathers over.
 
 use glam::{Vec2, Vec3};
-use strahl_sampling::warp::square_to_triangle;
 
 /// No parent, or no children.
 pub(super) const NONE: u32 = u32::MAX;
@@ -57,21 +56,7 @@ impl Element {
 
     /// A point for `u` ∈ [0, 1)², uniform in area.
     pub(super) fn point(&self, u: Vec2) -> Vec3 {
-        let [a, b, c, d] = self.verts;
-        let (tri, u) = if self.quad {
-            let a0 = (b - a).cross(c - a).length();
-            let a1 = (c - a).cross(d - a).length();
-            let split = a0 / (a0 + a1).max(f32::MIN_POSITIVE);
-            if u.x < split {
-                ([a, b, c], Vec2::new(u.x / split, u.y))
-            } else {
-                ([a, c, d], Vec2::new((u.x - split) / (1.0 - split), u.y))
-            }
-        } else {
-            ([a, b, c], u)
-        };
-        let w = square_to_triangle(u.min(Vec2::splat(1.0 - f32::EPSILON)));
-        w.x * tri[0] + w.y * tri[1] + w.z * tri[2]
+        crate::raycast::polygon_point(self.verts, self.quad, u)
     }
 
     /// The four children's corners: a quad's at its edge midpoints and bilinear centre, a

@@ -16,14 +16,7 @@ pub(crate) fn split(mesh: &PatchMesh, tolerance: f32) -> (PatchMesh, Vec<u32>, u
     let polygons: Vec<Vec<DVec3>> = (0..mesh.len())
         .map(|i| mesh.polygon(i).iter().map(|v| v.as_dvec3()).collect())
         .collect();
-    let mut out = PatchMesh {
-        positions: Vec::new(),
-        patches: Vec::new(),
-        reflectance: Vec::new(),
-        emission: Vec::new(),
-        object_vertices: Vec::new(),
-        point_lights: mesh.point_lights,
-    };
+    let mut out = PatchMesh::empty(mesh.point_lights);
     let (mut origin, mut found) = (Vec::new(), 0);
     for (object, range) in mesh.object_vertices.iter().enumerate() {
         let start = out.positions.len() as u32;
