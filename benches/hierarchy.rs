@@ -5,8 +5,11 @@
 //! default). Each prints a Markdown table and writes CSV to `target/bench/`. The Mitsuba parts
 //! need `target/peers/mitsuba_gi_ref.exr` (`tools/peers/README.md`).
 //!
-//! `HR_TOL`, `HR_MIN_AREA`, `HR_POINTS`, `HR_RAYS`, `HR_PASSES` override the hierarchical
-//! defaults (for exploring the settings; the tables quote the defaults).
+//! `HR_TOL`, `HR_SRC`, `HR_MIN_AREA`, `HR_POINTS`, `HR_RAYS`, `HR_PASSES`, `HR_INHERIT` (0 or
+//! 1), `HR_CONTACT` (0 or 1) override the hierarchical defaults, `HR_SPP` the tracer's samples
+//! (16), `HR_ROUNDS` the rounds (3); `HR_ONLY=1` skips the uniform meshes and `HR_DUMP=1`
+//! writes the Gouraud images as `target/bench/hr_K.exr` (for exploring; the tables quote the
+//! defaults).
 
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -47,12 +50,13 @@ fn hierarchical() -> Hierarchical {
     Hierarchical {
         tolerance: env("HR_TOL", d.tolerance),
         source_tolerance: env("HR_SRC", d.source_tolerance),
-        inherit_visibility: env("HR_INHERIT", 0) == 1,
+        inherit_visibility: env("HR_INHERIT", u8::from(d.inherit_visibility)) == 1,
         min_area: env("HR_MIN_AREA", d.min_area),
         points: env("HR_POINTS", d.points),
         visibility_rays: env("HR_RAYS", d.visibility_rays),
         passes: env("HR_PASSES", d.passes),
         contact_lines: env("HR_CONTACT", 1) == 1,
+        base: env("HR_BASE", d.base),
         ..d
     }
 }
@@ -115,7 +119,7 @@ fn reference() -> Option<Image> {
 fn tracer() -> Distributed {
     Distributed {
         base: Whitted {
-            samples_per_pixel: 16,
+            samples_per_pixel: env("HR_SPP", 16),
             pattern: Pattern::Jittered,
             ..Whitted::default()
         },

@@ -70,7 +70,7 @@ pub(crate) fn scaling() {
     );
     let mut csv = String::from("scene,meshing,elements,links,seconds\n");
     for (name, scene) in [("box", presets::cornell_box()), ("busy box", busy_box())] {
-        for exp in [10_i32, 12, 14, 16] {
+        for exp in [10_i32, 11, 12, 13, 14] {
             let h = Hierarchical {
                 min_area: 2f32.powi(-exp),
                 ..Hierarchical::default()

@@ -341,15 +341,15 @@ pub(crate) struct RenderArgs {
     #[arg(long)]
     pub(crate) hierarchical: bool,
     /// Hierarchical radiosity: the error a link may cause at its receiver, relative to the
-    /// mean emitted exitance [default: 0.1].
+    /// mean emitted exitance [default: 0.05].
     #[arg(long, value_parser = positive)]
     pub(crate) hr_tolerance: Option<f32>,
     /// Hierarchical radiosity: the error a link may cause by its source's variation
-    /// [default: 0.005].
+    /// [default: 0.003].
     #[arg(long, value_parser = positive)]
     pub(crate) hr_source_tolerance: Option<f32>,
     /// Hierarchical radiosity: the smallest element, a fraction of the surface area
-    /// [default: 2⁻¹⁶].
+    /// [default: 1/6000].
     #[arg(long, value_parser = positive)]
     pub(crate) hr_min_area: Option<f32>,
     /// Hierarchical radiosity: do not cut faces along contact lines.

@@ -183,7 +183,14 @@ pub fn polygon_to_polygon(receiver: &[Vec3], emitter: &[Vec3], points: u32) -> f
         return 0.0;
     }
 
-    let nodes = gauss_legendre(points.max(1));
+    let computed;
+    let nodes: &[(f64, f64)] = match SMALL_RULES.get_or_init(small_rules).get(points as usize) {
+        Some(rule) if points >= 1 => rule,
+        _ => {
+            computed = gauss_legendre(points.max(1));
+            &computed
+        }
+    };
     let mut rel = Vec::with_capacity(emit.len());
     let mut clipped = Vec::with_capacity(emit.len() + 1);
     let mut point_factor = |p: DVec3| -> f64 {
@@ -202,13 +209,28 @@ pub fn polygon_to_polygon(receiver: &[Vec3], emitter: &[Vec3], points: u32) -> f
     for k in 1..front.len() - 1 {
         let (a, e1, e2) = (front[0], front[k] - front[0], front[k + 1] - front[k]);
         let twice_area = n_r.dot(e1.cross(e2));
-        for &(u, wu) in &nodes {
-            for &(v, wv) in &nodes {
+        for &(u, wu) in nodes {
+            for &(v, wv) in nodes {
                 integral += wu * wv * u * twice_area * point_factor(a + e1 * u + e2 * (u * v));
             }
         }
     }
     (integral / receiver_area).max(0.0) as f32
+}
+
+/// The rules of 0 to 16 points, computed once (the rule of 0 points is empty).
+static SMALL_RULES: std::sync::OnceLock<Vec<Vec<(f64, f64)>>> = std::sync::OnceLock::new();
+
+fn small_rules() -> Vec<Vec<(f64, f64)>> {
+    (0..=16)
+        .map(|n| {
+            if n == 0 {
+                Vec::new()
+            } else {
+                gauss_legendre(n)
+            }
+        })
+        .collect()
 }
 
 /// The `n`-point Gauss–Legendre rule mapped to `[0, 1]`: `(node, weight)` pairs, nodes

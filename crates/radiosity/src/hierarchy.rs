@@ -5,8 +5,8 @@
 //!
 //! # Elements and links
 //!
-//! The input polygons are [`PatchMesh::faces`]: every face of the scene as it is, cut along its
-//! contact lines (below). A quad splits into four at its edge midpoints and bilinear centre, a
+//! The input polygons are [`PatchMesh::faces`]: every face of the scene as it is (or cut into
+//! a uniform grid first, [`Hierarchical::base`]), cut along its contact lines (below). A quad splits into four at its edge midpoints and bilinear centre, a
 //! triangle into four at its edge midpoints. A link `r ← s` from a *leaf* `r` to an element `s`
 //! of any level carries
 //!
@@ -17,15 +17,17 @@
 //!
 //! the unoccluded factor `F°_rs` by the contour integral ([`crate::analytic::polygon_to_polygon`],
 //! [`Hierarchical::points`]² points on `r`) and the visible fraction `v_rs` of
-//! [`Hierarchical::visibility_rays`]² shadow rays between stratified points of the two
-//! (inherited as 1 by the refinements of a link no ray of which was blocked). The solve
-//! gathers at the leaves and pulls up:
+//! [`Hierarchical::visibility_rays`]² shadow rays between stratified points of the two, a
+//! quarter from each child of `r` (inherited as 1 by the refinements of a link no ray of
+//! which was blocked, if [`Hierarchical::inherit_visibility`]). The solve gathers at the
+//! leaves and pulls up:
 //!
 //! ```text
-//! H_r = Σ_{s ∈ links(r)} F_rs B_s,      B_r = E_r + ρ_r H_r          (leaves, per channel),
+//! H_r = Σ_{s ∈ links(r)} F_rs B̃_s,     B_r = E_r + ρ_r H_r          (leaves, per channel),
 //! B_p = Σ_{c ∈ children(p)} A_c B_c / A_p                            (parents),
 //! ```
 //!
+//! (`B̃_s` is `B_s`, or for a source with children their weighted radiosities, below),
 //! Gauss–Seidel over the leaves in order, each leaf's change added to its ancestors at once
 //! (the pull; the push of Hanrahan et al. carries a parent's gathered irradiance down to its
 //! leaves, and is empty here, as parents hold no links). Links are held by leaves: when an
@@ -40,24 +42,30 @@
 //!
 //! # The refinement oracle
 //!
-//! Each link estimates the radiosity error it causes at each end, against the tolerance
-//! `ε = tolerance · Ē` with `Ē = Σ A ‖E‖_max / Σ A` (the emitted exitance spread over every
-//! surface, so the setting is scale-free):
+//! Errors are measured against `ε = tolerance · Ē` with `Ē = Σ A ‖E‖_max / Σ A` (the emitted
+//! exitance spread over every surface, so the settings are scale-free):
 //!
 //! ```text
-//! receiver:  ‖ρ_r ⊙ B_s‖_max · σ_rs,   σ_rs = max_k |F°(x_k → s) − F°_rs|   (x_k: r's corners,
-//!                                           pulled 10 % towards its centre; F°_rs if partly occluded)
-//! source:    ‖ρ_r‖_max · F_rs · max_c ‖B_c − B_s‖_max                     (c: s's children)
+//! receiver r:  Σ_{s ∈ links(r)} ‖ρ_r ⊙ B_s‖_max · σ_rs  > ε             → split r
+//!              σ_rs = max_k |F°(x_k → s) − F°_rs|   (x_k: r's corners pulled 10 % to its centre;
+//!                     partly occluded: also F°_rs times the visible fraction's spread over
+//!                     r's four children, and at least F°_rs · ½ min(v, 1 − v))
+//! source s:    ‖ρ_r‖_max · F_rs · σ_s  > ε_s = source_tolerance · Ē   → move the link to s's children
 //! ```
 //!
-//! The receiver's estimate is the variation of the irradiance from `s` over `r`: the BF
-//! refinement (the shooter's radiosity times the form factor's variation), with the visibility
-//! term as the whole factor where the link is partly occluded. It splits `r` (the adaptive
-//! subdivision of Cohen et al. 1986: receivers split where the solution changes across them),
-//! down to [`Hierarchical::min_area`] or [`Hierarchical::max_level`]; the source's estimate
-//! moves the link to `s`'s children. Each *pass* refines every tree against the last solution
-//! (the first against `B = E`, with links between every pair of input polygons), then solves;
-//! passes stop when one changes nothing or after [`Hierarchical::passes`].
+//! The receiver's estimate is the variation of its irradiance: the BF refinement (the
+//! shooter's radiosity times the form factor's variation), with a visibility term, summed over
+//! the receiver's links because each source's irradiance tends to vary across it the same way.
+//! It splits receivers where the solution changes across them (the adaptive subdivision of
+//! Cohen et al. 1986), down to [`Hierarchical::min_area`] or [`Hierarchical::max_level`]. A
+//! link to an element `s` with children does not gather `s`'s mean radiosity but
+//! `F_rs Σ_c w_c B_c`, the shares `w_c` being the point factors from the receiver's centre to
+//! the children, normalised: the first-order correlation of the form factor with the source's
+//! radiosity (a bright floor under the light, seen from the ceiling) that a plain mean misses.
+//! `σ_s` is then how far the children's leaves lie from the children's means. Each *pass*
+//! refines every tree against the last solution (the first against `B = E`, with links
+//! between every pair of input polygons), then solves; passes stop when one changes nothing
+//! or after [`Hierarchical::passes`].
 //!
 //! # Contact lines
 //!
@@ -67,15 +75,19 @@
 //! lines (Heckbert 1992; Lischinski, Tampieri and Greenberg 1992) cuts each face along the
 //! segments where another surface touches it from the front (an edge of the other surface in
 //! the face's plane, the rest of it in front) before the quadtrees are built, so every element
-//! lies wholly under or wholly beside the block ([`Hierarchical::contact_lines`]). The covered
-//! pieces see nothing: they have no links and radiosity `E`.
+//! lies wholly under or wholly beside the block ([`Hierarchical::contact_lines`]). A quad with
+//! contacts is first cut into a grid of cells about as long as its shortest contact segment,
+//! so the lines through the segments cut only the cells they cross and no piece is a sliver
+//! across the whole face. The covered pieces see nothing: they have no links and radiosity
+//! `E`.
 //!
 //! # Display
 //!
 //! [`Hierarchy::mesh`] holds the leaves as patches for Gouraud display ([`crate::display`]):
-//! vertices are shared by the leaves of one object, and where a leaf's edge carries the corners
-//! of finer neighbours (T-vertices) the leaf becomes a fan of triangles about its centre
-//! through them, so there are no cracks and the vertex radiosities are continuous. A leaf
+//! vertices are shared by the leaves of one plane of an object (not across its creases), and
+//! each leaf is a fan of triangles about its centre, which carries the leaf's radiosity,
+//! through its corners and the corners of finer neighbours on its edges (T-vertices), so there
+//! are no cracks and the vertex radiosities are continuous. A leaf
 //! with no links and no emission (covered) keeps its own vertices, so that its black does not
 //! bleed into its neighbours' vertex values.
 //!
@@ -130,22 +142,28 @@ pub struct Hierarchical {
     pub passes: u32,
     /// Whether faces are cut along the lines where other surfaces stand on them.
     pub contact_lines: bool,
+    /// About this many input polygons: faces larger than a [`crate::Meshing::PatchCount`] of
+    /// it are cut into a uniform grid before the quadtrees grow (0: the faces as they are).
+    pub base: u32,
 }
 
 impl Default for Hierarchical {
-    /// Tolerance 0.1 of the mean emitted exitance, elements down to 2⁻¹⁶ of the surface area
-    /// and level 12, 2 × 2 quadrature points, 4 × 4 shadow rays, 4 passes, contact lines on.
+    /// Tolerances 0.05 (receiver) and 0.003 (source) of the mean emitted exitance, elements
+    /// down to 1/6000 of the surface area and level 12, 2 × 2 quadrature points, 4 × 4 shadow
+    /// rays with visibility inherited, 4 passes, contact lines on, the faces as they are: on
+    /// the Cornell box about 9000 elements in under 2 s on 2 cores.
     fn default() -> Self {
         Self {
-            tolerance: 0.1,
-            source_tolerance: 0.005,
-            inherit_visibility: false,
-            min_area: 1.0 / 65536.0,
+            tolerance: 0.05,
+            source_tolerance: 0.003,
+            inherit_visibility: true,
+            min_area: 1.0 / 6000.0,
             max_level: 12,
             points: 2,
             visibility_rays: 4,
             passes: 4,
             contact_lines: true,
+            base: 0,
         }
     }
 }

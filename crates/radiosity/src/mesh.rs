@@ -189,16 +189,25 @@ impl PatchMesh {
         Self::build(scene, h)
     }
 
-    /// One patch per face: each quad and triangle of the scene's meshes as it is, spheres
-    /// tessellated ([`PatchMesh::new`] with no limit on the patch size), and each face cut
-    /// along the lines where another surface stands on it (D0 discontinuity meshing: the
-    /// contact lines of [`crate::hierarchy`]) when `contact_lines` is set. The input
-    /// polygons of hierarchical radiosity.
+    /// The input polygons of hierarchical radiosity: [`PatchMesh::new`] with patches of at
+    /// most `max_edge` a side (`f32::INFINITY`: each quad and triangle of the scene's meshes as
+    /// it is, spheres tessellated), each cut along the lines where another surface stands on it
+    /// (D0 discontinuity meshing: the contact lines of [`crate::hierarchy`]) when
+    /// `contact_lines` is set.
     ///
     /// # Errors
-    /// As [`PatchMesh::new`], but for the meshing errors.
-    pub fn faces(scene: &Scene, contact_lines: bool) -> Result<Self, RadiosityError> {
-        let faces = Self::build(scene, f32::INFINITY)?;
+    /// As [`PatchMesh::new`] (`max_edge` must be positive; it may be infinite).
+    pub fn faces(
+        scene: &Scene,
+        max_edge: f32,
+        contact_lines: bool,
+    ) -> Result<Self, RadiosityError> {
+        if max_edge.is_nan() || max_edge <= 0.0 {
+            return Err(RadiosityError::Meshing(format!(
+                "max_edge must be positive, got {max_edge}"
+            )));
+        }
+        let faces = Self::build(scene, max_edge)?;
         if !contact_lines {
             return Ok(faces);
         }

@@ -97,7 +97,14 @@ impl Radiosity {
     /// As [`PatchMesh::new`].
     pub fn mesh(&self, scene: &Scene) -> Result<PatchMesh, RadiosityError> {
         match &self.hierarchical {
-            Some(h) => PatchMesh::faces(scene, h.contact_lines),
+            Some(h) => {
+                let edge = if h.base == 0 {
+                    f32::INFINITY
+                } else {
+                    Meshing::PatchCount(h.base).max_edge(scene)
+                };
+                PatchMesh::faces(scene, edge, h.contact_lines)
+            }
             None => PatchMesh::new(scene, &self.meshing),
         }
     }

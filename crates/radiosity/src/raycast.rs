@@ -37,21 +37,50 @@ pub fn patch_point(mesh: &PatchMesh, i: usize, u: Vec2) -> Vec3 {
 
 /// [`patch_point`] for the corners of a triangle (the fourth ignored) or quad.
 pub(crate) fn polygon_point(v: [Vec3; 4], quad: bool, u: Vec2) -> Vec3 {
-    let [a, b, c, d] = v;
-    let (tri, u) = if quad {
+    PolygonSampler::new(v, quad).point(u)
+}
+
+/// Points uniform in area on a triangle or quad, its two triangles' split precomputed.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct PolygonSampler {
+    first: [Vec3; 3],
+    second: [Vec3; 3],
+    /// The first triangle's share of the area (1 for a triangle).
+    split: f32,
+}
+
+impl PolygonSampler {
+    pub(crate) fn new(v: [Vec3; 4], quad: bool) -> Self {
+        let [a, b, c, d] = v;
+        if !quad {
+            return Self {
+                first: [a, b, c],
+                second: [a, b, c],
+                split: 1.0,
+            };
+        }
         let a0 = (b - a).cross(c - a).length();
         let a1 = (c - a).cross(d - a).length();
-        let split = a0 / (a0 + a1).max(f32::MIN_POSITIVE);
-        if u.x < split {
-            ([a, b, c], Vec2::new(u.x / split, u.y))
-        } else {
-            ([a, c, d], Vec2::new((u.x - split) / (1.0 - split), u.y))
+        Self {
+            first: [a, b, c],
+            second: [a, c, d],
+            split: a0 / (a0 + a1).max(f32::MIN_POSITIVE),
         }
-    } else {
-        ([a, b, c], u)
-    };
-    let w = square_to_triangle(u.min(Vec2::splat(1.0 - f32::EPSILON)));
-    w.x * tri[0] + w.y * tri[1] + w.z * tri[2]
+    }
+
+    /// The point for `u` ∈ [0, 1)²: the triangle by `u.x` (rescaled), then `u` mapped onto it.
+    pub(crate) fn point(&self, u: Vec2) -> Vec3 {
+        let (tri, u) = if u.x < self.split {
+            (&self.first, Vec2::new(u.x / self.split, u.y))
+        } else {
+            (
+                &self.second,
+                Vec2::new((u.x - self.split) / (1.0 - self.split), u.y),
+            )
+        };
+        let w = square_to_triangle(u.min(Vec2::splat(1.0 - f32::EPSILON)));
+        w.x * tri[0] + w.y * tri[1] + w.z * tri[2]
+    }
 }
 
 /// Row `i` of the form-factor matrix by `rays` rays through `geometry`, whose primitive ids

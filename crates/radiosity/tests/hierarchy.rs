@@ -253,7 +253,7 @@ fn display_mesh_has_no_cracks() {
         },
     );
     let mesh = &s.mesh;
-    let faces = PatchMesh::faces(&scene, true).expect("meshes");
+    let faces = PatchMesh::faces(&scene, f32::INFINITY, true).expect("meshes");
     for wall in ["back_wall", "left_wall", "right_wall"] {
         let object = scene
             .objects()

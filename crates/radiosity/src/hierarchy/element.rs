@@ -1,7 +1,7 @@
 //! The quadtree of one input polygon: elements, their subdivision, and the links each leaf
 //! gathers over.
 
-use glam::{Vec2, Vec3};
+use glam::Vec3;
 
 /// No parent, or no children.
 pub(super) const NONE: u32 = u32::MAX;
@@ -54,11 +54,6 @@ impl Element {
         self.children == NONE
     }
 
-    /// A point for `u` ∈ [0, 1)², uniform in area.
-    pub(super) fn point(&self, u: Vec2) -> Vec3 {
-        crate::raycast::polygon_point(self.verts, self.quad, u)
-    }
-
     /// The four children's corners: a quad's at its edge midpoints and bilinear centre, a
     /// triangle's at its edge midpoints (the fourth child the middle one).
     pub(super) fn split(&self) -> [[Vec3; 4]; 4] {
@@ -109,6 +104,19 @@ pub(super) struct Link {
     pub(super) spread: f32,
     /// Whether some but not all of the visibility rays were blocked.
     pub(super) partial: bool,
+    /// The shares of the factor that the source's four children take (their point factors
+    /// from the receiver's centre, normalised), so that the link gathers `f Σ w_c B_c`; or
+    /// [`NO_WEIGHTS`], to gather `f B_s`.
+    pub(super) weights: [f32; 4],
+}
+
+/// A link that gathers its source's mean radiosity.
+pub(super) const NO_WEIGHTS: [f32; 4] = [-1.0; 4];
+
+impl Link {
+    pub(super) fn weighted(&self) -> bool {
+        self.weights[0] >= 0.0
+    }
 }
 
 /// One input polygon's quadtree.

@@ -22,6 +22,8 @@ pub(super) struct Flat {
     pub(super) start: Vec<u32>,
     pub(super) source: Vec<u32>,
     pub(super) f: Vec<f32>,
+    /// Per link, the source's children's shares (negative: the source's mean).
+    pub(super) weights: Vec<[f32; 4]>,
 }
 
 impl Flat {
@@ -44,6 +46,7 @@ impl Flat {
             start: vec![0],
             source: Vec::new(),
             f: Vec::new(),
+            weights: Vec::new(),
             offsets,
         };
         for (t, tree) in trees.iter().enumerate() {
@@ -62,6 +65,7 @@ impl Flat {
                         flat.source
                             .push(flat.offsets[l.source.tree as usize] + l.source.element);
                         flat.f.push(l.f);
+                        flat.weights.push(l.weights);
                     }
                     flat.start.push(flat.source.len() as u32);
                 }
@@ -75,11 +79,20 @@ impl Flat {
     pub(super) fn gathered(&self, k: usize, b: &[Vec3]) -> (Vec3, Vec3) {
         let range = self.start[k] as usize..self.start[k + 1] as usize;
         let (mut h, mut reflected) = (DVec3::ZERO, DVec3::ZERO);
-        for (&s, &f) in self.source[range.clone()].iter().zip(&self.f[range]) {
-            let (bs, es) = (
-                b[s as usize].as_dvec3(),
-                self.emission[s as usize].as_dvec3(),
-            );
+        for ((&s, &f), w) in self.source[range.clone()]
+            .iter()
+            .zip(&self.f[range.clone()])
+            .zip(&self.weights[range])
+        {
+            let c = self.children[s as usize];
+            let bs: DVec3 = if w[0] >= 0.0 && c != NONE {
+                (0..4)
+                    .map(|k| f64::from(w[k]) * b[(c + k as u32) as usize].as_dvec3())
+                    .sum()
+            } else {
+                b[s as usize].as_dvec3()
+            };
+            let es = self.emission[s as usize].as_dvec3();
             h += f64::from(f) * bs;
             reflected += f64::from(f) * (bs - es);
         }

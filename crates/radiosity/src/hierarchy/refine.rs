@@ -7,8 +7,9 @@ use strahl_sampling::Pcg32;
 use strahl_sampling::hash::hash4;
 
 use super::Hierarchical;
-use super::element::{Element, Id, Link, NONE, Tree};
+use super::element::{Element, Id, Link, NO_WEIGHTS, NONE, Tree};
 use crate::analytic::{point_to_polygon, polygon_to_polygon};
+use crate::raycast::PolygonSampler;
 
 /// What every tree's refinement reads: the previous pass's trees and solution.
 pub(super) struct Context<'a> {
@@ -78,15 +79,23 @@ pub(super) fn refine(t: u32, initial: bool, ctx: &Context<'_>) -> (Tree, Work) {
         let element = &tree.elements[r as usize];
         let splittable =
             element.area > ctx.min_area && u32::from(element.level) < ctx.settings.max_level;
-        let mut split = false;
-        while let Some(link) = pending.pop() {
-            let (receiver_error, source_error) = errors(ctx, &tree, &link);
+        // The receiver's error is the sum over its links: each source's irradiance may vary
+        // across it the same way.
+        let split = splittable
+            && pending.iter().map(|l| errors(ctx, &tree, l).0).sum::<f32>() > ctx.tolerance;
+        if split {
+            kept = pending;
+            pending = Vec::new();
+        }
+        while let Some(mut link) = pending.pop() {
             let source =
                 &ctx.trees[link.source.tree as usize].elements[link.source.element as usize];
-            if receiver_error > ctx.tolerance && splittable {
-                split = true;
-                kept.push(link);
-            } else if source_error > ctx.source_tolerance && !source.is_leaf() {
+            if !link.weighted() && !source.is_leaf() {
+                link.weights = weights(ctx, &tree.elements[r as usize], tree.normal, link.source);
+                work.changed = true;
+            }
+            let (_, source_error) = errors(ctx, &tree, &link);
+            if source_error > ctx.source_tolerance && !source.is_leaf() {
                 work.changed = true;
                 for c in source.children..source.children + 4 {
                     let child = Id {
@@ -126,8 +135,17 @@ fn errors(ctx: &Context<'_>, tree: &Tree, link: &Link) -> (f32, f32) {
     let s = link.source;
     let b = ctx.trees[s.tree as usize].radiosity[s.element as usize];
     let receiver = (tree.reflectance * b).max_element() * link.spread;
-    let source =
-        tree.reflectance.max_element() * link.f * ctx.spread[s.tree as usize][s.element as usize];
+    let spread = &ctx.spread[s.tree as usize];
+    let element = &ctx.trees[s.tree as usize].elements[s.element as usize];
+    // Gathered through its children's weights, a source errs by their leaves' spread.
+    let varies = if link.weighted() && !element.is_leaf() {
+        (element.children..element.children + 4)
+            .map(|c| spread[c as usize])
+            .fold(0.0_f32, f32::max)
+    } else {
+        spread[s.element as usize]
+    };
+    let source = tree.reflectance.max_element() * link.f * varies;
     (receiver, source)
 }
 
@@ -182,6 +200,7 @@ fn evaluate(
             f: (unoccluded * fraction).min(1.0),
             spread: 0.0,
             partial,
+            weights: weights(ctx, receiver, rn, source),
         });
     }
     let mut spread = receiver
@@ -189,7 +208,7 @@ fn evaluate(
         .iter()
         .map(|&v| {
             let x = receiver.centre + 0.9 * (v - receiver.centre);
-            let f = point_to_polygon(x, rn, emitter_polygon);
+            let f = estimate(x, rn, emitter_polygon);
             if f.is_finite() {
                 (f - unoccluded).abs()
             } else {
@@ -208,7 +227,53 @@ fn evaluate(
         f: (unoccluded * fraction).min(1.0),
         spread,
         partial,
+        weights: weights(ctx, receiver, rn, source),
     })
+}
+
+/// The point factor from `p` (normal `n`) to `polygon` for the estimates (the spread and the
+/// children's weights), in f32: the contour sum where the polygon lies wholly in front of
+/// `p`'s tangent plane, else [`point_to_polygon`] (which clips).
+fn estimate(p: Vec3, n: Vec3, polygon: &[Vec3]) -> f32 {
+    let mut rel = [Vec3::ZERO; 4];
+    for (r, v) in rel.iter_mut().zip(polygon) {
+        *r = *v - p;
+        if n.dot(*r) <= 0.0 {
+            return point_to_polygon(p, n, polygon);
+        }
+    }
+    let rel = &rel[..polygon.len()];
+    let mut sum = 0.0_f32;
+    for (i, &a) in rel.iter().enumerate() {
+        let b = rel[(i + 1) % rel.len()];
+        let c = a.cross(b);
+        let len = c.length();
+        if len > 0.0 {
+            sum += len.atan2(a.dot(b)) * n.dot(c) / len;
+        }
+    }
+    (sum / std::f32::consts::TAU).abs()
+}
+
+/// How the factor to `source` divides among its children, by the point factors from the
+/// receiver's centre ([`NO_WEIGHTS`] for a leaf source, or if they all vanish).
+fn weights(ctx: &Context<'_>, receiver: &Element, normal: Vec3, source: Id) -> [f32; 4] {
+    let tree = &ctx.trees[source.tree as usize];
+    let s = &tree.elements[source.element as usize];
+    if s.is_leaf() {
+        return NO_WEIGHTS;
+    }
+    let mut w = [0.0_f32; 4];
+    for (k, c) in (s.children..s.children + 4).enumerate() {
+        let f = estimate(receiver.centre, normal, tree.elements[c as usize].polygon());
+        w[k] = if f.is_finite() { f.max(0.0) } else { 0.0 };
+    }
+    let sum: f32 = w.iter().sum();
+    if sum > 0.0 {
+        w.map(|x| x / sum)
+    } else {
+        NO_WEIGHTS
+    }
 }
 
 /// The visible fraction of the source from the receiver, and how much it differs between the
@@ -220,9 +285,11 @@ fn visibility(ctx: &Context<'_>, tree: &Tree, r: Id, s: Id, work: &mut Work) -> 
     let other = &ctx.trees[s.tree as usize];
     let emitter = &other.elements[s.element as usize];
     let (rn, sn) = (tree.normal, other.normal);
-    let children = receiver
-        .split()
-        .map(|v| Element::new(v, receiver.quad, NONE, receiver.level + 1));
+    let children = receiver.split().map(|v| {
+        let child = Element::new(v, receiver.quad, NONE, receiver.level + 1);
+        (PolygonSampler::new(v, receiver.quad), child.area)
+    });
+    let source_points = PolygonSampler::new(emitter.verts, emitter.quad);
     let k = ctx.settings.visibility_rays.max(2);
     let n = k * k;
     let per = n / 4;
@@ -243,8 +310,10 @@ fn visibility(ctx: &Context<'_>, tree: &Tree, r: Id, s: Id, work: &mut Work) -> 
     let (mut pairs, mut open) = ([0_u32; 4], [0_u32; 4]);
     for (c, &d) in perm.iter().enumerate() {
         let q_child = c / per as usize;
-        let p = children[q_child].point(cell(c as u32 % per, side, &mut rng));
-        let q = emitter.point(cell(d, big, &mut rng));
+        let p = children[q_child]
+            .0
+            .point(cell(c as u32 % per, side, &mut rng));
+        let q = source_points.point(cell(d, big, &mut rng));
         if rn.dot(q - p) <= 0.0 || sn.dot(p - q) <= 0.0 {
             continue;
         }
@@ -258,8 +327,8 @@ fn visibility(ctx: &Context<'_>, tree: &Tree, r: Id, s: Id, work: &mut Work) -> 
         if pairs[q] > 0 {
             let v = open[q] as f32 / pairs[q] as f32;
             fractions[q] = Some(v);
-            area += children[q].area;
-            sum += children[q].area * v;
+            area += children[q].1;
+            sum += children[q].1 * v;
         }
     }
     if area <= 0.0 {

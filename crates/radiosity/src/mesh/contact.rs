@@ -27,7 +27,13 @@ pub(crate) fn split(mesh: &PatchMesh, tolerance: f32) -> (PatchMesh, Vec<u32>, u
             let n = patch.normal.as_dvec3();
             let segments = segments(&polygons, p, n, tol);
             found += segments.len();
-            let mut pieces = vec![polygons[p].clone()];
+            // A quad with contacts is first cut into a grid of cells about as long as its
+            // shortest contact segment, so that the lines through the segments cut only the
+            // cells they cross, and no piece is a sliver across the whole face.
+            let mut pieces = match (polygons[p].len(), shortest(&segments)) {
+                (4, Some(length)) => grid(&polygons[p], length),
+                _ => vec![polygons[p].clone()],
+            };
             for (a, b) in segments {
                 let m = n.cross(b - a).normalize();
                 let mut next = Vec::with_capacity(pieces.len() + 1);
@@ -92,11 +98,54 @@ fn segments(polygons: &[Vec<DVec3>], p: usize, n: DVec3, tol: f64) -> Vec<(DVec3
             if let Some((s, t)) = clip(own, n, a, b)
                 && (t - s) * (b - a).length() > tol
             {
-                out.push((a + s * (b - a), a + t * (b - a)));
+                let (a, b) = (a + s * (b - a), a + t * (b - a));
+                // Along the face's own outline (a wall meeting it at an edge): no cut.
+                if !on_outline(own, 0.5 * (a + b), tol) {
+                    out.push((a, b));
+                }
             }
         }
     }
     out
+}
+
+/// Whether `x` is within `tol` of the polygon's outline.
+fn on_outline(polygon: &[DVec3], x: DVec3, tol: f64) -> bool {
+    (0..polygon.len()).any(|k| {
+        let (a, b) = (polygon[k], polygon[(k + 1) % polygon.len()]);
+        let t = ((x - a).dot(b - a) / (b - a).length_squared()).clamp(0.0, 1.0);
+        (a + t * (b - a) - x).length() <= tol
+    })
+}
+
+/// The length of the shortest segment.
+fn shortest(segments: &[(DVec3, DVec3)]) -> Option<f64> {
+    segments
+        .iter()
+        .map(|(a, b)| (*b - *a).length())
+        .min_by(f64::total_cmp)
+}
+
+/// The quad `q` as an `m × n` grid of bilinear cells at most about `length` a side (and at
+/// most 16 × 16).
+fn grid(q: &[DVec3], length: f64) -> Vec<Vec<DVec3>> {
+    let count = |a: DVec3, b: DVec3, c: DVec3, d: DVec3| {
+        ((b - a).length().max((c - d).length()) / length)
+            .ceil()
+            .clamp(1.0, 16.0) as usize
+    };
+    let (m, n) = (count(q[0], q[1], q[2], q[3]), count(q[0], q[3], q[2], q[1]));
+    let at = |i: usize, j: usize| {
+        let (u, v) = (i as f64 / m as f64, j as f64 / n as f64);
+        q[0].lerp(q[1], u).lerp(q[3].lerp(q[2], u), v)
+    };
+    let mut cells = Vec::with_capacity(m * n);
+    for j in 0..n {
+        for i in 0..m {
+            cells.push(vec![at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)]);
+        }
+    }
+    cells
 }
 
 fn bounds(polygon: &[DVec3]) -> (DVec3, DVec3) {
