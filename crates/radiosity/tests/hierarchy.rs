@@ -146,8 +146,8 @@ fn howell_squares() {
 /// `H = (B − E)/ρ` at each leaf. A link carries `A_r F_rs B̄_s` with the source's *mean*
 /// radiosity, which conserves power only where `B` is uniform over the source; the source
 /// tolerance bounds each link's error, so with it at 10⁻⁴ of `Ē` (and 8 × 8 quadrature points,
-/// residual 10⁻⁷) the balance holds within 10⁻⁴ of the emitted power. (At the default source
-/// tolerance, 0.005, it is 2.2·10⁻³: measured, not asserted.)
+/// residual 10⁻⁷) the balance holds within 10⁻⁴ of the emitted power. (With
+/// `Hierarchical::default()` it is 5.1·10⁻⁴: measured, not asserted.)
 #[test]
 fn energy_balance() {
     let lamp = Material::diffuse(Vec3::splat(0.5)).with_emission(Vec3::splat(3.0));
