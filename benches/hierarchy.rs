@@ -14,20 +14,17 @@
 use std::fmt::Write as _;
 use std::time::Instant;
 
-use strahl::radiosity::display::render;
 use strahl::radiosity::{Hierarchical, Meshing, Radiosity, Solved};
-use strahl::raster::Pipeline;
-use strahl::sampling::{Pattern, PixelPattern};
-use strahl::scene::{Comparison, Image, Scene, presets};
+use strahl::sampling::Pattern;
+use strahl::scene::{Image, Scene, presets};
 use strahl::trace::{Distributed, Whitted};
 
 #[path = "hierarchy/scenes.rs"]
 mod scenes;
+#[path = "shared/radiosity.rs"]
+mod shared;
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
+use shared::{display, error, median, write};
 
 fn sized(scene: &Scene, size: u32) -> Scene {
     scene
@@ -80,28 +77,6 @@ fn solve(scene: &Scene, r: &Radiosity) -> (Solved, f64) {
     let t = Instant::now();
     let s = strahl::solve_radiosity(scene, r).expect("solves");
     (s, t.elapsed().as_secs_f64())
-}
-
-fn display(s: &Solved, scene: &Scene) -> Image {
-    let pipeline = Pipeline {
-        samples: Some(PixelPattern::new(Pattern::Grid, 16, 0)),
-        ..Pipeline::gouraud()
-    };
-    render(s, scene, &pipeline).expect("renders").image
-}
-
-fn error(image: &Image, reference: &Image, mask: &[bool]) -> f64 {
-    Comparison::new(image, reference)
-        .and_then(|c| c.excluding(mask))
-        .expect("same size")
-        .mae_relative_to_mean()
-}
-
-fn write(name: &str, text: &str) {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
-    std::fs::create_dir_all(dir).expect("target/bench");
-    std::fs::write(format!("{dir}/{name}"), text).expect("write csv");
-    eprintln!("wrote {dir}/{name}");
 }
 
 fn reference() -> Option<Image> {

@@ -20,20 +20,18 @@
 use std::fmt::Write as _;
 use std::time::Instant;
 
-use strahl::radiosity::display::render;
 use strahl::radiosity::solve::{System, solve};
 use strahl::radiosity::{
     FormFactorMethod, Meshing, Radiosity, Settings, Solved, Solver, enforce_reciprocity,
 };
-use strahl::raster::Pipeline;
-use strahl::sampling::{Pattern, PixelPattern};
-use strahl::scene::{Comparison, Image, Scene, presets};
+use strahl::sampling::Pattern;
+use strahl::scene::{Scene, presets};
 use strahl::trace::{Distributed, Whitted};
 
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
+#[path = "shared/radiosity.rs"]
+mod shared;
+
+use shared::{display, error, median, write};
 
 fn sized(size: u32) -> Scene {
     let c = presets::cornell_box();
@@ -67,28 +65,6 @@ fn timed(scene: &Scene, r: &Radiosity, runs: usize) -> (Solved, f64) {
         last = Some(s);
     }
     (last.expect("runs > 0"), median(times))
-}
-
-fn display(s: &Solved, scene: &Scene) -> Image {
-    let pipeline = Pipeline {
-        samples: Some(PixelPattern::new(Pattern::Grid, 16, 0)),
-        ..Pipeline::gouraud()
-    };
-    render(s, scene, &pipeline).expect("renders").image
-}
-
-fn error(image: &Image, reference: &Image, mask: &[bool]) -> f64 {
-    Comparison::new(image, reference)
-        .and_then(|c| c.excluding(mask))
-        .expect("same size")
-        .mae_relative_to_mean()
-}
-
-fn write(name: &str, text: &str) {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
-    std::fs::create_dir_all(dir).expect("target/bench");
-    std::fs::write(format!("{dir}/{name}"), text).expect("write csv");
-    eprintln!("wrote {dir}/{name}");
 }
 
 fn methods() {

@@ -189,37 +189,6 @@ impl PatchMesh {
         Self::build(scene, h)
     }
 
-    /// The input polygons of hierarchical radiosity: [`PatchMesh::new`] with patches of at
-    /// most `max_edge` a side (`f32::INFINITY`: each quad and triangle of the scene's meshes as
-    /// it is, spheres tessellated), each cut along the lines where another surface stands on it
-    /// (D0 discontinuity meshing: the contact lines of [`crate::hierarchy`]) when
-    /// `contact_lines` is set.
-    ///
-    /// # Errors
-    /// As [`PatchMesh::new`] (`max_edge` must be positive; it may be infinite).
-    pub fn faces(
-        scene: &Scene,
-        max_edge: f32,
-        contact_lines: bool,
-    ) -> Result<Self, RadiosityError> {
-        if max_edge.is_nan() || max_edge <= 0.0 {
-            return Err(RadiosityError::Meshing(format!(
-                "max_edge must be positive, got {max_edge}"
-            )));
-        }
-        let faces = Self::build(scene, max_edge)?;
-        if !contact_lines {
-            return Ok(faces);
-        }
-        let extent = faces
-            .positions
-            .iter()
-            .fold(strahl_geometry::Aabb::EMPTY, |b, p| b.grow(*p))
-            .extent()
-            .length();
-        Ok(contact::split(&faces, 1e-5 * extent).0)
-    }
-
     /// No patches, and the count of the scene's point lights.
     pub(crate) fn empty(point_lights: usize) -> Self {
         Self {

@@ -50,9 +50,9 @@ pub(super) fn mesh(trees: &[Tree], objects: usize, point_lights: usize) -> (Patc
             }
         }
         out.positions.extend(welder.positions);
-        for (tri, fourth, t, leaf) in pending.drain(..) {
+        for (tri, t, leaf) in pending.drain(..) {
             let tri = tri.map(|i| start + i);
-            out.push(object, tri, fourth.map(|i| start + i));
+            out.push(object, tri, None);
             out.reflectance.push(trees[t].reflectance);
             out.emission.push(trees[t].emission);
             leaf_of.push(leaf);
@@ -63,7 +63,7 @@ pub(super) fn mesh(trees: &[Tree], objects: usize, point_lights: usize) -> (Patc
 }
 
 /// A triangle to emit: corners (object-local), the tree and the leaf number.
-type Pending = ([u32; 3], Option<u32>, usize, u32);
+type Pending = ([u32; 3], usize, u32);
 
 /// Each tree's plane: trees of one object with the same plane (normals within 0.8°, offsets
 /// within `tol`) share a number.
@@ -133,7 +133,7 @@ fn plane_patches(
             // 1.41 % MAE against 1.27 % for the fans on the Cornell box).
             let centre = welder.fresh(el.centre);
             for k in 0..ring.len() {
-                pending.push(([centre, ring[k], ring[(k + 1) % ring.len()]], None, t, leaf));
+                pending.push(([centre, ring[k], ring[(k + 1) % ring.len()]], t, leaf));
             }
         }
     }

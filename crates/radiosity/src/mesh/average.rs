@@ -317,7 +317,7 @@ fn barycentrics(t: &[DVec3; 3], x: DVec3) -> DVec3 {
 
 /// The convex `polygon` split by the line (or plane) where the affine `side` is zero: the part
 /// where it is ≥ 0 into `pos`, ≤ 0 into `neg` (Sutherland–Hodgman against each half-space).
-fn split<P>(polygon: &[P], side: impl Fn(P) -> f64, pos: &mut Vec<P>, neg: &mut Vec<P>)
+pub(super) fn split<P>(polygon: &[P], side: impl Fn(P) -> f64, pos: &mut Vec<P>, neg: &mut Vec<P>)
 where
     P: Copy
         + std::ops::Add<Output = P>

@@ -5,13 +5,50 @@ use glam::DVec3;
 #[cfg(test)]
 use glam::Vec3;
 
+use strahl_scene::Scene;
+
 use super::PatchMesh;
+use super::average::split;
+use crate::RadiosityError;
+
+impl PatchMesh {
+    /// The input polygons of hierarchical radiosity: [`PatchMesh::new`] with patches of at
+    /// most `max_edge` a side (`f32::INFINITY`: each quad and triangle of the scene's meshes as
+    /// it is, spheres tessellated), each cut along the lines where another surface stands on it
+    /// (D0 discontinuity meshing: the contact lines of [`crate::hierarchy`]) when
+    /// `contact_lines` is set.
+    ///
+    /// # Errors
+    /// As [`PatchMesh::new`] (`max_edge` must be positive; it may be infinite).
+    pub fn faces(
+        scene: &Scene,
+        max_edge: f32,
+        contact_lines: bool,
+    ) -> Result<Self, RadiosityError> {
+        if max_edge.is_nan() || max_edge <= 0.0 {
+            return Err(RadiosityError::Meshing(format!(
+                "max_edge must be positive, got {max_edge}"
+            )));
+        }
+        let faces = Self::build(scene, max_edge)?;
+        if !contact_lines {
+            return Ok(faces);
+        }
+        let extent = faces
+            .positions
+            .iter()
+            .fold(strahl_geometry::Aabb::EMPTY, |b, p| b.grow(*p))
+            .extent()
+            .length();
+        Ok(split_contacts(&faces, 1e-5 * extent).0)
+    }
+}
 
 /// `mesh` (one patch per face) with every patch cut along its contact segments into convex
 /// pieces, each a triangle or a quad; `tolerance` is the distance (scene units) within which
 /// an edge counts as lying in a patch's plane. The second value is the patch of `mesh` each
 /// new patch came from, and the third the number of segments found.
-pub(crate) fn split(mesh: &PatchMesh, tolerance: f32) -> (PatchMesh, Vec<u32>, usize) {
+pub(crate) fn split_contacts(mesh: &PatchMesh, tolerance: f32) -> (PatchMesh, Vec<u32>, usize) {
     let tol = f64::from(tolerance);
     let polygons: Vec<Vec<DVec3>> = (0..mesh.len())
         .map(|i| mesh.polygon(i).iter().map(|v| v.as_dvec3()).collect())
@@ -42,7 +79,8 @@ pub(crate) fn split(mesh: &PatchMesh, tolerance: f32) -> (PatchMesh, Vec<u32>, u
                         && piece.iter().any(|v| m.dot(*v - a) > tol)
                         && piece.iter().any(|v| m.dot(*v - a) < -tol)
                     {
-                        let (pos, neg) = cut(&piece, |v| m.dot(v - a));
+                        let (mut pos, mut neg) = (Vec::new(), Vec::new());
+                        split(&piece, |v| m.dot(v - a), &mut pos, &mut neg);
                         next.extend([pos, neg].into_iter().filter(|q| q.len() >= 3));
                     } else {
                         next.push(piece);
@@ -176,28 +214,6 @@ fn clip(polygon: &[DVec3], n: DVec3, a: DVec3, b: DVec3) -> Option<(f64, f64)> {
     (s < t).then_some((s, t))
 }
 
-/// The convex `polygon` cut by the line where `side` is zero: the part where it is positive,
-/// and the rest.
-fn cut(polygon: &[DVec3], side: impl Fn(DVec3) -> f64) -> (Vec<DVec3>, Vec<DVec3>) {
-    let (mut pos, mut neg) = (Vec::new(), Vec::new());
-    for k in 0..polygon.len() {
-        let (p, q) = (polygon[k], polygon[(k + 1) % polygon.len()]);
-        let (sp, sq) = (side(p), side(q));
-        if sp >= 0.0 {
-            pos.push(p);
-        }
-        if sp <= 0.0 {
-            neg.push(p);
-        }
-        if (sp > 0.0 && sq < 0.0) || (sp < 0.0 && sq > 0.0) {
-            let x = p + (q - p) * (sp / (sp - sq));
-            pos.push(x);
-            neg.push(x);
-        }
-    }
-    (pos, neg)
-}
-
 /// `polygon` without repeated vertices and vertices on a straight line through their
 /// neighbours (within `tol`).
 fn simplified(polygon: &[DVec3], n: DVec3, tol: f64) -> Vec<DVec3> {
@@ -260,7 +276,7 @@ mod tests {
     fn cornell_floor_follows_the_blocks() {
         let scene = presets::cornell_box();
         let faces = PatchMesh::build(&scene, f32::INFINITY).expect("meshes");
-        let (split, origin, found) = split(&faces, 1e-3);
+        let (split, origin, found) = split_contacts(&faces, 1e-3);
         assert!(found >= 8, "{found} contact segments");
         let floor = scene
             .objects()
@@ -327,7 +343,7 @@ mod tests {
     fn a_face_nothing_touches_is_kept() {
         let scene = presets::cornell_box();
         let faces = PatchMesh::new(&scene, &Meshing::MaxEdge(1e9)).expect("meshes");
-        let (split, _, _) = split(&faces, 1e-3);
+        let (split, _, _) = split_contacts(&faces, 1e-3);
         let back = scene
             .objects()
             .iter()
