@@ -5,11 +5,13 @@
 //! default). Each prints a Markdown table and writes CSV to `target/bench/`. The Mitsuba parts
 //! need `target/peers/mitsuba_gi_ref.exr` (`tools/peers/README.md`).
 //!
-//! `HR_TOL`, `HR_SRC`, `HR_MIN_AREA`, `HR_POINTS`, `HR_RAYS`, `HR_PASSES`, `HR_INHERIT` (0 or
-//! 1), `HR_CONTACT` (0 or 1) override the hierarchical defaults, `HR_SPP` the tracer's samples
-//! (16), `HR_ROUNDS` the rounds (3); `HR_ONLY=1` skips the uniform meshes and `HR_DUMP=1`
-//! writes the Gouraud images as `target/bench/hr_K.exr` (for exploring; the tables quote the
-//! defaults).
+//! `HR_TOL`, `HR_SRC`, `HR_MIN_AREA`, `HR_POINTS`, `HR_RAYS`, `HR_GATHER_RAYS`, `HR_PASSES`,
+//! `HR_INHERIT` (0 or 1), `HR_CONTACT` (0 or 1) override the hierarchical defaults, `HR_SPP` the tracer's samples
+//! (64), `HR_PATTERN=jitter` its pattern (else Sobol', the CLI's default), `HR_ROUNDS` the
+//! rounds (3); `HR_ONLY=1` skips the uniform meshes and `HR_DUMP=1` writes the images as
+//! `target/bench/hr_K.exr` and `hr_K_combined.exr` and the tracer alone as `hr_direct.exr` (for
+//! exploring; the tables quote the defaults). With `target/peers/mitsuba_gi_deep.exr` (65 536
+//! spp) the errors are given against it too.
 
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -51,6 +53,7 @@ fn hierarchical() -> Hierarchical {
         min_area: env("HR_MIN_AREA", d.min_area),
         points: env("HR_POINTS", d.points),
         visibility_rays: env("HR_RAYS", d.visibility_rays),
+        gather_rays: env("HR_GATHER_RAYS", d.gather_rays),
         passes: env("HR_PASSES", d.passes),
         contact_lines: env("HR_CONTACT", 1) == 1,
         base: env("HR_BASE", d.base),
@@ -91,11 +94,28 @@ fn reference() -> Option<Image> {
     r
 }
 
+/// The 65 536-spp reference, if made (`tools/peers/README.md`): the 8192-spp one's own noise
+/// is about 0.43 % MAE / mean, close to the goals.
+fn deep_reference() -> Option<Image> {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/target/peers/mitsuba_gi_deep.exr"
+    );
+    strahl::io::image::read_exr(path).ok()
+}
+
+/// The tracer's samples per pixel in the combined pipeline.
+const SPP: u32 = 64;
+
 fn tracer() -> Distributed {
     Distributed {
         base: Whitted {
-            samples_per_pixel: env("HR_SPP", 16),
-            pattern: Pattern::Jittered,
+            samples_per_pixel: env("HR_SPP", SPP),
+            pattern: if env("HR_PATTERN", String::from("sobol")) == "jitter" {
+                Pattern::Jittered
+            } else {
+                Pattern::Sobol
+            },
             ..Whitted::default()
         },
         light_samples: 2,
@@ -111,6 +131,24 @@ fn describe(s: &Solved) -> (usize, usize, u32) {
         .map_or((s.mesh.len(), nnz, 1), |h| (h.leaves, h.links, h.levels))
 }
 
+/// Where a solve's time went.
+fn breakdown(s: &Solved) -> String {
+    match &s.hierarchy {
+        Some(h) => {
+            let refine: f64 = h.passes.iter().map(|p| p.refine_seconds).sum();
+            let solve: f64 = h.passes.iter().map(|p| p.solve_seconds).sum();
+            format!(
+                "refine {refine:.3}, solve {solve:.3}, display mesh {:.3}, final gather {:.3}",
+                h.display_seconds, h.gather_seconds
+            )
+        }
+        None => format!(
+            "form factors {:.3}, solve {:.3}",
+            s.form_factor_seconds, s.solve_seconds
+        ),
+    }
+}
+
 fn mitsuba() {
     let Some(reference) = reference() else { return };
     let scene = sized(&presets::cornell_box(), 256);
@@ -124,31 +162,60 @@ fn mitsuba() {
     {
         configs.push((format!("uniform {n}"), uniform(n)));
     }
-    let mut md = String::from(
-        "\n## Against Mitsuba 3 (path, full GI, 2 × 4096 spp), 256², light's pixels excluded\n\n\
+    let mut references = vec![("8192 spp", reference)];
+    references.extend(deep_reference().map(|d| ("65 536 spp", d)));
+    let mut md = format!(
+        "\n## Against Mitsuba 3 (path, full GI), 256², light's pixels excluded\n\n\
          Radiosity displayed by Gouraud (16 grid samples per pixel); radiosity + ray tracing: \
-         the distributed tracer at 16 jittered spp × 2 light samples. Times: medians of \
-         interleaved rounds, both threads.\n\n\
+         the distributed tracer at {} spp × 2 light samples ({:?}). MAE / mean against each \
+         reference (its spp). Times: medians of interleaved rounds, both threads.\n\n\
          Links: the uniform mesh's non-zero form factors.\n\n\
-         | meshing | elements | links | levels | radiosity s | radiosity MAE / mean | combined s | combined MAE / mean |\n|---|---|---|---|---|---|---|---|\n",
+         | meshing | elements | links | levels | radiosity s |",
+        tracer().base.samples_per_pixel,
+        tracer().base.pattern,
     );
-    let mut csv = String::from(
-        "meshing,elements,links,levels,radiosity_s,radiosity_mae,combined_s,combined_mae\n",
-    );
+    for (name, _) in &references {
+        write!(md, " radiosity MAE ({name}) |").expect("string");
+    }
+    md.push_str(" combined s |");
+    for (name, _) in &references {
+        write!(md, " combined MAE ({name}) |").expect("string");
+    }
+    md.push_str("\n|---|---|---|---|---|");
+    md.push_str(&"---|".repeat(2 * references.len() + 1));
+    md.push('\n');
+    let mut csv = String::from("meshing,elements,links,levels,radiosity_s,combined_s");
+    for (name, _) in &references {
+        let n = name.replace([' ', '\u{a0}'], "");
+        write!(csv, ",radiosity_mae_{n},combined_mae_{n}").expect("string");
+    }
+    csv.push('\n');
     let mut times = vec![(Vec::new(), Vec::new()); configs.len()];
-    let mut errors = vec![(0.0, 0.0); configs.len()];
+    let mut errors = vec![vec![(0.0, 0.0); references.len()]; configs.len()];
     let mut sizes = vec![(0, 0, 0); configs.len()];
+    let mut stages = vec![String::new(); configs.len()];
+    if env("HR_DUMP", 0) == 1 {
+        // The tracer alone (its samples are the combined renders'): their difference is the
+        // indirect light without the tracer's noise.
+        let geometry = strahl::geometry_of(&scene);
+        let image = tracer().render(&scene, &geometry).film.to_image();
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
+        strahl::io::image::write_exr(format!("{dir}/hr_direct.exr"), &image).expect("exr");
+    }
     for _ in 0..rounds {
         for (k, (_, r)) in configs.iter().enumerate() {
             let (s, t) = solve(&scene, r);
             times[k].0.push(t);
             let image = display(&s, &scene);
-            errors[k].0 = error(&image, &reference, &mask);
+            for (e, (_, r)) in errors[k].iter_mut().zip(&references) {
+                e.0 = error(&image, r, &mask);
+            }
             if env("HR_DUMP", 0) == 1 {
                 let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
                 strahl::io::image::write_exr(format!("{dir}/hr_{k}.exr"), &image).expect("exr");
             }
             sizes[k] = describe(&s);
+            stages[k] = breakdown(&s);
             let combined = strahl::combined::RadiosityTrace {
                 radiosity: *r,
                 tracer: tracer(),
@@ -156,22 +223,46 @@ fn mitsuba() {
             let t = Instant::now();
             let out = combined.render(&scene).expect("renders");
             times[k].1.push(t.elapsed().as_secs_f64());
-            errors[k].1 = error(&out.render.film.to_image(), &reference, &mask);
+            let image = out.render.film.to_image();
+            for (e, (_, r)) in errors[k].iter_mut().zip(&references) {
+                e.1 = error(&image, r, &mask);
+            }
+            if env("HR_DUMP", 0) == 1 {
+                let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
+                strahl::io::image::write_exr(format!("{dir}/hr_{k}_combined.exr"), &image)
+                    .expect("exr");
+            }
         }
     }
     for (k, (name, _)) in configs.iter().enumerate() {
         let (e, l, v) = sizes[k];
         let (rt, ct) = (median(times[k].0.clone()), median(times[k].1.clone()));
-        let (re, ce) = errors[k];
+        let percent = |f: &dyn Fn(&(f64, f64)) -> f64| -> String {
+            errors[k]
+                .iter()
+                .map(|e| format!(" {:.2} % |", 100.0 * f(e)))
+                .collect()
+        };
         writeln!(
             md,
-            "| {name} | {e} | {l} | {v} | {rt:.3} | {:.2} % | {ct:.3} | {:.2} % |",
-            100.0 * re,
-            100.0 * ce
+            "| {name} | {e} | {l} | {v} | {rt:.3} |{} {ct:.3} |{}",
+            percent(&|e| e.0),
+            percent(&|e| e.1)
         )
         .expect("string");
-        writeln!(csv, "{name},{e},{l},{v},{rt:.4},{re:.6},{ct:.4},{ce:.6}").expect("string");
-        eprintln!("{name}: {e} elements, {rt:.2} s, {re:.4}; combined {ct:.2} s, {ce:.4}");
+        write!(csv, "{name},{e},{l},{v},{rt:.4},{ct:.4}").expect("string");
+        for (re, ce) in &errors[k] {
+            write!(csv, ",{re:.6},{ce:.6}").expect("string");
+        }
+        csv.push('\n');
+        eprintln!(
+            "{name}: {e} elements, {rt:.2} s, combined {ct:.2} s, {:?}",
+            errors[k]
+        );
+    }
+    md.push_str("\nStages (seconds, the last round):\n\n");
+    for (k, (name, _)) in configs.iter().enumerate() {
+        writeln!(md, "- {name}: {}", stages[k]).expect("string");
     }
     write("hierarchy_mitsuba.csv", &csv);
     println!("{md}");

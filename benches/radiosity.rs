@@ -188,7 +188,7 @@ fn solvers() {
         form_factor_seconds: 0.0,
         solve_seconds: 0.0,
         hierarchy: None,
-        indirect: None,
+        vertices: None,
         unlit: None,
     };
     let reference = display(&as_solved(converged), &scene);

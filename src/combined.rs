@@ -12,9 +12,10 @@
 //! ```
 //!
 //! so the direct light `Σⱼ Fᵢⱼ Eⱼ`, which the tracer computes by shadow rays, is not counted
-//! twice. Vertex values (area-weighted, as for Gouraud display) are interpolated over the patch
-//! found below each hit (a short ray along −n into the patch mesh), and the tracer adds
-//! `ρ/π · H_ind(x)` through [`Ambient`]. The radiosity pass sees every surface as diffuse with
+//! twice. Vertex values (area-weighted, as for Gouraud display; for hierarchical radiosity its
+//! final gather at the vertices) are interpolated over the patch found below each hit (a short
+//! ray along −n into the patch mesh), and the tracer adds `ρ/π · H_ind(x)` through
+//! [`Ambient`]. The radiosity pass sees every surface as diffuse with
 //! its diffuse reflectance: mirrors and glass absorb there (light they pass on is missing
 //! from the indirect term — caustics aside), but are traced exactly in the second pass.
 //!
@@ -48,7 +49,8 @@ impl std::fmt::Debug for IndirectLight {
 }
 
 impl IndirectLight {
-    /// The indirect light of `solved`: hierarchical radiosity's own ([`Solved::indirect`]), or
+    /// The indirect light of `solved`: hierarchical radiosity's final gather at the vertices
+    /// ([`Solved::vertices`]), or
     /// from the form-factor matrix. Without a matrix in it (progressive refinement on
     /// demand), the matrix is computed with `radiosity`'s method.
     #[must_use]
@@ -64,11 +66,14 @@ impl IndirectLight {
     /// [`PatchMesh::primitives`] (the structure its form factors were computed with).
     fn with_geometry(solved: &Solved, radiosity: &Radiosity, geometry: Accelerator) -> Self {
         let mesh = solved.mesh.clone();
-        let per_patch: Vec<Vec3> = match &solved.indirect {
-            Some(h) => h.iter().map(|h| *h / std::f32::consts::PI).collect(),
-            None => indirect(solved, radiosity, &geometry),
+        let vertex_ambient = match &solved.vertices {
+            Some(g) => g
+                .indirect
+                .iter()
+                .map(|h| *h / std::f32::consts::PI)
+                .collect(),
+            None => mesh.vertex_values(&indirect(solved, radiosity, &geometry)),
         };
-        let vertex_ambient = mesh.vertex_values(&per_patch);
         let extent = mesh
             .positions
             .iter()

@@ -345,7 +345,7 @@ pub(crate) struct RenderArgs {
     #[arg(long, value_parser = positive)]
     pub(crate) hr_tolerance: Option<f32>,
     /// Hierarchical radiosity: the error a link may cause by its source's variation
-    /// [default: 0.003].
+    /// [default: 0.0015].
     #[arg(long, value_parser = positive)]
     pub(crate) hr_source_tolerance: Option<f32>,
     /// Hierarchical radiosity: the smallest element, a fraction of the surface area

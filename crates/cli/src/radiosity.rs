@@ -202,20 +202,27 @@ fn hierarchy_json(r: &Radiosity, s: &Solved) -> String {
         .iter()
         .map(|p| {
             format!(
-                "{{\"elements\": {}, \"leaves\": {}, \"links\": {}, \"evaluated\": {}, \"rays\": {},                  \"refine_seconds\": {}, \"solve_seconds\": {}, \"sweeps\": {}}}",
+                "{{\"elements\": {}, \"leaves\": {}, \"links\": {}, \"evaluated\": {}, \"rays\": {}, \
+                 \"refine_seconds\": {}, \"solve_seconds\": {}, \"sweeps\": {}}}",
                 p.elements, p.leaves, p.links, p.evaluated, p.rays, p.refine_seconds,
                 p.solve_seconds, p.sweeps
             )
         })
         .collect();
     format!(
-        ", \"hierarchy\": {{\"tolerance\": {}, \"source_tolerance\": {}, \"min_area\": {},          \"max_level\": {}, \"points\": {}, \"visibility_rays\": {}, \"contact_lines\": {},          \"roots\": {}, \"elements\": {}, \"leaves\": {}, \"links\": {}, \"levels\": {},          \"refinement_passes\": {}, \"passes\": [{}]}}",
+        ", \"hierarchy\": {{\"tolerance\": {}, \"source_tolerance\": {}, \"min_area\": {}, \
+         \"max_level\": {}, \"points\": {}, \"visibility_rays\": {}, \"gather_rays\": {}, \
+         \"contact_lines\": {}, \
+         \"roots\": {}, \"elements\": {}, \"leaves\": {}, \"links\": {}, \"levels\": {}, \
+         \"refinement_passes\": {}, \"passes\": [{}], \"display_seconds\": {}, \
+         \"gather_seconds\": {}}}",
         h.tolerance,
         h.source_tolerance,
         h.min_area,
         h.max_level,
         h.points,
         h.visibility_rays,
+        h.gather_rays,
         h.contact_lines,
         st.roots,
         st.elements,
@@ -223,7 +230,9 @@ fn hierarchy_json(r: &Radiosity, s: &Solved) -> String {
         st.links,
         st.levels,
         st.passes.len(),
-        passes.join(", ")
+        passes.join(", "),
+        st.display_seconds,
+        st.gather_seconds
     )
 }
 
@@ -378,7 +387,7 @@ fn write_mesh(path: &std::path::Path, solved: &Solved, exposure: f32) -> Result<
     let file =
         std::fs::File::create(path).map_err(|e| Failure(format!("{}: {e}", path.display())))?;
     let mut out = std::io::BufWriter::new(file);
-    let vertices = solved.mesh.vertex_values(&solved.radiance());
+    let vertices = solved.vertex_radiance();
     write_ply(&solved.mesh, &vertices, 2f32.powf(exposure), &mut out)
         .and_then(|()| std::io::Write::flush(&mut out))
         .map_err(|e| Failure(format!("{}: {e}", path.display())))

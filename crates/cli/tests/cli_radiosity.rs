@@ -257,6 +257,8 @@ fn hierarchical_radiosity() {
             passes.len() as u64,
             h["refinement_passes"].as_u64().unwrap()
         );
+        assert!(h["gather_seconds"].as_f64().unwrap() > 0.0, "{h}");
+        assert!(h["display_seconds"].as_f64().unwrap() >= 0.0, "{h}");
         assert!(!s["history"].as_array().expect("history").is_empty());
         if pipeline == "radiosity" {
             assert_eq!(s["converged"], true);

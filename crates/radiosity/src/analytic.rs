@@ -218,6 +218,138 @@ pub fn polygon_to_polygon(receiver: &[Vec3], emitter: &[Vec3], points: u32) -> f
     (integral / receiver_area).max(0.0) as f32
 }
 
+/// [`polygon_to_polygon`] in `f32`, for convex polygons of at most four vertices each in front
+/// of the other's plane (no vertex behind it beyond the on-plane tolerance, not all on it): no
+/// clipping is needed there, and the contour sums run without allocation. A quad receiver is
+/// integrated by the `points × points` product rule over its bilinear map (half the points of
+/// its two fan triangles). Anything else goes to [`polygon_to_polygon`]. The
+/// contour sum's `f32` rounding costs about 10⁻⁶ of the factor.
+pub(crate) fn polygon_to_polygon_f32(receiver: &[Vec3], emitter: &[Vec3], points: u32) -> f32 {
+    let exact = || polygon_to_polygon(receiver, emitter, points);
+    let (nr, ne) = (newell(receiver), newell(emitter));
+    let (Some((nr, _)), Some((ne, _))) = (nr, ne) else {
+        return exact();
+    };
+    let Some(rule) = SMALL_RULES.get_or_init(small_rules).get(points as usize) else {
+        return exact();
+    };
+    let tolerance = on_plane_tolerance(receiver.iter().chain(emitter).copied()) as f32;
+    let (r0, e0) = (receiver[0], emitter[0]);
+    if rule.is_empty()
+        || !(3..=4).contains(&receiver.len())
+        || emitter.len() > 4
+        || receiver.iter().any(|v| ne.dot(*v - e0) < -tolerance)
+        || emitter.iter().any(|v| nr.dot(*v - r0) < -tolerance)
+        || receiver.iter().all(|v| ne.dot(*v - e0) <= tolerance)
+        || emitter.iter().all(|v| nr.dot(*v - r0) <= tolerance)
+        || !receiver.iter().chain(emitter).all(|v| v.is_finite())
+    {
+        return exact();
+    }
+    let mut rel = [Vec3::ZERO; 4];
+    let mut point_factor = |p: Vec3| -> f32 {
+        for (r, e) in rel.iter_mut().zip(emitter) {
+            *r = *e - p;
+        }
+        contour_f32(nr, &rel[..emitter.len()])
+    };
+    let (mut integral, mut area) = (0.0_f32, 0.0_f32);
+    if let [a, b, c, d] = *receiver {
+        // A quad: the product rule over its bilinear map, whose Jacobian is linear in u and v
+        // (half the points of two fan triangles for the same order).
+        for &(u, wu) in rule {
+            let (u, wu) = (u as f32, wu as f32);
+            for &(v, wv) in rule {
+                let v = v as f32;
+                let x = (a * (1.0 - u) + b * u) * (1.0 - v) + (d * (1.0 - u) + c * u) * v;
+                let du = (b - a) * (1.0 - v) + (c - d) * v;
+                let dv = (d - a) * (1.0 - u) + (c - b) * u;
+                let jacobian = nr.dot(du.cross(dv));
+                area += wu * wv as f32 * jacobian;
+                integral += wu * wv as f32 * jacobian * point_factor(x);
+            }
+        }
+    } else {
+        let (e1, e2) = (receiver[1] - r0, receiver[2] - receiver[1]);
+        let twice_area = nr.dot(e1.cross(e2));
+        area = 0.5 * twice_area;
+        for &(u, wu) in rule {
+            let (u, wu) = (u as f32, wu as f32);
+            for &(v, wv) in rule {
+                let x = r0 + e1 * u + e2 * (u * v as f32);
+                integral += wu * wv as f32 * u * twice_area * point_factor(x);
+            }
+        }
+    }
+    if area > 0.0 {
+        (integral / area).max(0.0)
+    } else {
+        exact()
+    }
+}
+
+/// `|Σ γᵢ n̂·ĝᵢ| / 2π` over the polygon `rel` (vertices relative to the receiving point), in
+/// `f32` and unclipped: the point factor where the whole polygon lies in front of the point.
+pub(crate) fn contour_f32(n: Vec3, rel: &[Vec3]) -> f32 {
+    let mut sum = 0.0_f32;
+    for (i, &a) in rel.iter().enumerate() {
+        let b = rel[(i + 1) % rel.len()];
+        let c = a.cross(b);
+        let len = c.length();
+        if len > 0.0 {
+            sum += angle(len, a.dot(b)) * n.dot(c) / len;
+        }
+    }
+    (sum / std::f32::consts::TAU).abs()
+}
+
+/// `atan2(y, x)` for `y ≥ 0`, an angle in `[0, π]`, in `f32`: the arctangent of `t ∈ [0, 1]`
+/// (the smaller of `y` and `|x|` over the larger) by the odd polynomial `t P(t²)` of degree
+/// 15, fitted to the relative error (at most 1.0·10⁻⁷; about 2·10⁻⁷ rad in `f32` arithmetic),
+/// then reflected into its octant. Four times cheaper than `f32::atan2` in the contour sums.
+pub(crate) fn angle(y: f32, x: f32) -> f32 {
+    const P: [f32; 8] = [
+        9.999_999e-1,
+        -3.333_199e-1,
+        1.996_972_6e-1,
+        -1.401_949_2e-1,
+        9.914_328e-2,
+        -5.948_696e-2,
+        2.425_285e-2,
+        -4.693_414e-3,
+    ];
+    let ax = x.abs();
+    let (lo, hi) = if y <= ax { (y, ax) } else { (ax, y) };
+    if hi <= 0.0 {
+        return 0.0;
+    }
+    let t = lo / hi;
+    let t2 = t * t;
+    let mut p = P[7];
+    for &c in P[..7].iter().rev() {
+        p = p * t2 + c;
+    }
+    let mut a = t * p;
+    if y > ax {
+        a = std::f32::consts::FRAC_PI_2 - a;
+    }
+    if x < 0.0 { std::f32::consts::PI - a } else { a }
+}
+
+/// The unit normal and area of a planar polygon in `f32` (Newell's area vector); `None` if
+/// degenerate.
+fn newell(poly: &[Vec3]) -> Option<(Vec3, f32)> {
+    if poly.len() < 3 {
+        return None;
+    }
+    let o = poly[0];
+    let twice: Vec3 = (1..poly.len() - 1)
+        .map(|k| (poly[k] - o).cross(poly[k + 1] - o))
+        .sum();
+    let len = twice.length();
+    (len > 0.0 && len.is_finite()).then(|| (twice / len, 0.5 * len))
+}
+
 /// The rules of 0 to 16 points, computed once (the rule of 0 points is empty).
 static SMALL_RULES: std::sync::OnceLock<Vec<Vec<(f64, f64)>>> = std::sync::OnceLock::new();
 

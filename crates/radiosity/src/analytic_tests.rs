@@ -417,3 +417,77 @@ fn polygon_to_polygon_is_one_sided_and_handles_degenerates() {
     );
     assert!((ft - fs).abs() < 1e-5, "{ft} vs {fs}");
 }
+
+/// The contour sums' arctangent against `f64::atan2`: the fit's relative error (≤ 1.0e-7, so
+/// ≤ 8e-8 rad below π/4), the polynomial's `f32` rounding (a few ulps of ≤ π/4, ≤ 2e-7) and the
+/// reflection's one rounding near π (half an ulp of π, 1.2e-7) stay under 5e-7.
+#[test]
+fn angle_matches_atan2() {
+    let mut worst = 0.0_f64;
+    for i in 0..=400 {
+        for j in -400..=400 {
+            for scale in [1e-6_f32, 1.0, 3e5] {
+                let (y, x) = (scale * i as f32 / 400.0, scale * j as f32 / 400.0);
+                let want = f64::from(y).atan2(f64::from(x));
+                let got = f64::from(angle(y, x));
+                worst = worst.max((got - want).abs());
+            }
+        }
+    }
+    eprintln!("angle: worst error {worst:.2e} rad");
+    assert!(worst <= 5e-7, "{worst}");
+    assert_eq!(angle(0.0, 0.0), 0.0);
+}
+
+/// The `f32` routine against the closed forms (its product rule over a quad converges like the
+/// fan rule, so the `f64` routine's bounds at 8 points apply), against the `f64` routine in
+/// general position, both at 16 points (converged: what differs is the `f32` contour sums'
+/// rounding, about 10⁻⁶ relative), and bit-equal to it
+/// where it falls back (planes that cut the polygons).
+#[test]
+fn polygon_to_polygon_f32_matches_f64() {
+    let receiver = rect(Vec3::ZERO, Vec3::X, Vec3::Y);
+    let emitter = rect(Vec3::Z, Vec3::Y, Vec3::X);
+    let got = f64::from(polygon_to_polygon_f32(&receiver, &emitter, 8));
+    let want = parallel_rectangles(1.0, 1.0, 1.0);
+    assert!((got - want).abs() < 1e-6, "parallel: {got} vs {want}");
+    let wall = rect(Vec3::ZERO, Vec3::Y, Vec3::Z);
+    let got = f64::from(polygon_to_polygon_f32(&receiver, &wall, 8));
+    let want = perpendicular_rectangles_common_edge(1.0, 1.0, 1.0);
+    assert!((got - want).abs() < 1e-4, "common edge: {got} vs {want}");
+    let mut rng = strahl_sampling::Pcg32::new(7, 1);
+    let mut u = || rng.next_f32();
+    let mut compared = 0;
+    for _ in 0..400 {
+        let tilt =
+            Quat::from_rotation_x(0.3 * (u() - 0.5)) * Quat::from_rotation_y(0.3 * (u() - 0.5));
+        let r = rect(
+            Vec3::new(u(), u(), 0.0),
+            Vec3::X * (0.2 + u()),
+            Vec3::Y * (0.2 + u()),
+        );
+        let o = Vec3::new(2.0 * u() - 1.0, 2.0 * u() - 1.0, 0.3 + 2.0 * u());
+        let e = rect(
+            o,
+            tilt * Vec3::Y * (0.2 + u()),
+            tilt * Vec3::X * (0.2 + u()),
+        );
+        let tri = [e[0], e[1], e[2]];
+        for emitter in [&e[..], &tri[..]] {
+            let fast = f64::from(polygon_to_polygon_f32(&r, emitter, 16));
+            let exact = f64::from(polygon_to_polygon(&r, emitter, 16));
+            assert!(
+                (fast - exact).abs() <= 1e-5 * exact + 1e-7,
+                "{r:?} → {emitter:?}: {fast} vs {exact}"
+            );
+            compared += 1;
+        }
+    }
+    assert_eq!(compared, 800);
+    // A wall reaching below the floor's plane: clipped, by the f64 routine.
+    let deep = rect(Vec3::new(0.3, 0.0, -0.5), Vec3::Y, Vec3::Z);
+    assert_eq!(
+        polygon_to_polygon_f32(&receiver, &deep, 4),
+        polygon_to_polygon(&receiver, &deep, 4)
+    );
+}

@@ -3,7 +3,8 @@
 //! The lecture's third pipeline, "radiosity + Gouraud + z-buffer": radiosity computes vertex
 //! intensities once, view-independently (a "new database": [`PatchMesh::to_scene`]), and the
 //! rasterizer's baked shading interpolates them ([`render`]). A vertex's radiance is the
-//! area-weighted mean of its patches' `Lₚ = Bₚ/π` ([`PatchMesh::vertex_values`]).
+//! area-weighted mean of its patches' `Lₚ = Bₚ/π` ([`PatchMesh::vertex_values`]), or for
+//! hierarchical radiosity the final gather at the vertex ([`Solved::vertex_radiance`]).
 //!
 //! **Textures.** The solution is computed with each patch's *mean* reflectance and emission
 //! over its area ([the mesh docs](crate::mesh#textured-surfaces-and-vertex-colours)), and the
@@ -33,8 +34,7 @@ use crate::{PatchMesh, RadiosityError, Solved};
 /// The per-vertex radiances of `solved`, one list per object of [`PatchMesh::to_scene`].
 #[must_use]
 pub fn vertex_radiance(solved: &Solved) -> Vec<Vec<Vec3>> {
-    let mesh = &solved.mesh;
-    mesh.per_object(&mesh.vertex_values(&solved.radiance()))
+    solved.mesh.per_object(&solved.vertex_radiance())
 }
 
 /// Renders `solved` through `scene`'s camera with `pipeline`'s settings (supersampling, tiles)

@@ -85,11 +85,41 @@
 //!
 //! [`Hierarchy::mesh`] holds the leaves as patches for Gouraud display ([`crate::display`]):
 //! vertices are shared by the leaves of one plane of an object (not across its creases), and
-//! each leaf is a fan of triangles about its centre, which carries the leaf's radiosity,
-//! through its corners and the corners of finer neighbours on its edges (T-vertices), so there
-//! are no cracks and the vertex radiosities are continuous. A leaf
-//! with no links and no emission (covered) keeps its own vertices, so that its black does not
-//! bleed into its neighbours' vertex values.
+//! each leaf is a fan of triangles about its centre through its corners and the corners of
+//! finer neighbours on its edges (T-vertices), so there are no cracks. A leaf with no links
+//! and no emission (covered) keeps its own vertices, so that its black does not bleed into its
+//! neighbours' vertex values.
+//!
+//! # The final gather
+//!
+//! The vertices do not show averages of the leaves' constant radiosities but a *final gather*
+//! at each vertex `x` (a local pass after the global one, as in Lischinski, Tampieri and
+//! Greenberg 1993, whose display mesh is not their solution's), over the links of one leaf `r`
+//! it belongs to:
+//!
+//! ```text
+//! B(x) = E_r + ρ_r (H_direct(x) + H_indirect(x)),
+//! H_indirect(x) = Σ_{s ∈ links(r)} v_rs F°(x → s) Σ_c w_c (B_c − E_c)   (or B_s − E_s for a leaf s),
+//! H_direct(x)   = Σ_{emitting polygons e} F°(x → e) V(x, e) E_e,
+//! ```
+//!
+//! `F°(x → s)` the unoccluded point factor ([`crate::analytic::point_to_polygon`]), `v_rs` the
+//! link's visible fraction, and `V(x, e)` the visible share of the point factor:
+//! [`Hierarchical::gather_rays`]² stratified shadow rays from `x` to the whole emitter, each
+//! weighted by its kernel `cos θ cos θ' / d²`. A partly occluded link (`0 < v_rs < 1`) has its
+//! `v_rs` recast the same way from `x`. `x` is taken a thousandth of the way from the vertex
+//! to its leaf's centre, off the edges that other polygons stand on. The leaves' solution
+//! enters only through the sources' radiosities, so the gather adds the irradiance's variation
+//! *within* a leaf, to first order exact, and the shadows at the vertex itself (occluders that
+//! the links' coarse rays missed included); a vertex of a leaf with no links is given its
+//! leaf's radiosity. With more than 16 emitting input polygons, the direct light comes from
+//! the leaf's links to emitters, as the indirect does. In a closed furnace the gather is exact
+//! too: the point factors to all of a leaf's sources add up to 1. The indirect irradiance
+//! `H_indirect` at the vertices is what radiosity + ray tracing interpolates ([`Gathered`]).
+//!
+//! Measured on the Cornell box against Mitsuba (`cargo bench --bench hierarchy`), the gather
+//! took the Gouraud image's error from 1.26 % to 0.87 % MAE / mean, against fans whose centres
+//! showed their leaf's radiosity and whose corners the mean of their leaves', for about 0.2 s.
 //!
 //! # Determinism
 //!
@@ -111,6 +141,7 @@ mod display;
 mod element;
 mod gather;
 mod refine;
+mod vertex;
 
 use element::{Element, NONE, Tree};
 use gather::Flat;
@@ -138,6 +169,9 @@ pub struct Hierarchical {
     pub points: u32,
     /// Shadow rays per side: `k²` rays decide a link's visibility.
     pub visibility_rays: u32,
+    /// Shadow rays per side in the final gather: `k²` rays from each vertex to each emitter and
+    /// to the source of each partly occluded link.
+    pub gather_rays: u32,
     /// At most this many refine-and-solve passes.
     pub passes: u32,
     /// Whether faces are cut along the lines where other surfaces stand on them.
@@ -148,19 +182,21 @@ pub struct Hierarchical {
 }
 
 impl Default for Hierarchical {
-    /// Tolerances 0.05 (receiver) and 0.003 (source) of the mean emitted exitance, elements
+    /// Tolerances 0.05 (receiver) and 0.0015 (source) of the mean emitted exitance, elements
     /// down to 1/6000 of the surface area and level 12, 2 × 2 quadrature points, 4 × 4 shadow
-    /// rays with visibility inherited, 4 passes, contact lines on, the faces as they are: on
-    /// the Cornell box about 9000 elements in under 2 s on 2 cores.
+    /// rays with visibility inherited, 4 × 4 in the final gather, 4 passes, contact lines on,
+    /// the faces as they are: on the Cornell box about 9000 elements and a million links in
+    /// under 2 s on 2 cores.
     fn default() -> Self {
         Self {
             tolerance: 0.05,
-            source_tolerance: 0.003,
+            source_tolerance: 0.0015,
             inherit_visibility: true,
             min_area: 1.0 / 6000.0,
             max_level: 12,
             points: 2,
             visibility_rays: 4,
+            gather_rays: 4,
             passes: 4,
             contact_lines: true,
             base: 0,
@@ -204,6 +240,10 @@ pub struct Stats {
     pub levels: u32,
     /// Each pass.
     pub passes: Vec<Pass>,
+    /// Seconds building the display mesh.
+    pub display_seconds: f64,
+    /// Seconds of the final gather at its vertices.
+    pub gather_seconds: f64,
 }
 
 /// A solved hierarchy.
@@ -220,8 +260,21 @@ pub struct Hierarchy {
     /// Of it, the part from reflected light, `Σ F (B − E)`: the indirect light of
     /// radiosity + ray tracing.
     pub indirect: Vec<Vec3>,
+    /// The final gather at the vertices of [`Hierarchy::mesh`].
+    pub vertices: Gathered,
     /// Sizes and passes.
     pub stats: Stats,
+}
+
+/// The final gather's values at each vertex of a display mesh ([module
+/// docs](self#the-final-gather)).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Gathered {
+    /// The radiosity `E + ρ (H_direct + H_indirect)`.
+    pub radiosity: Vec<Vec3>,
+    /// The irradiance from reflected light, `H_indirect`: the indirect light of
+    /// radiosity + ray tracing.
+    pub indirect: Vec<Vec3>,
 }
 
 /// Solves the input polygons `roots` ([`PatchMesh::faces`]) hierarchically; `geometry` holds
@@ -259,6 +312,7 @@ pub fn solve(
         h.visibility_rays as f32,
         h.visibility_rays >= 1,
     )?;
+    check("gather_rays", h.gather_rays as f32, h.gather_rays >= 1)?;
     check("passes", h.passes as f32, h.passes >= 1)?;
     let start = Instant::now();
     let mut trees: Vec<Tree> = (0..roots.len())
@@ -334,10 +388,24 @@ pub fn solve(
             sweeps: (history.len() - before).saturating_sub(1) as u32,
         });
     }
+    let t = Instant::now();
     let (mesh, leaf_of) = display::mesh(&trees, roots.object_vertices.len(), roots.point_lights);
     let gathered: Vec<(Vec3, Vec3)> = (0..flat.leaves.len())
         .map(|k| flat.gathered(k, &flat.radiosity))
         .collect();
+    let gather = vertex::Gather {
+        trees: &trees,
+        flat: &flat,
+        geometry,
+        rays: h.gather_rays,
+        seed,
+    };
+    let display_seconds = t.elapsed().as_secs_f64();
+    let t = Instant::now();
+    let (vertex_radiosity, vertex_indirect) = vertex::vertices(&gather, &mesh, &leaf_of)
+        .into_iter()
+        .unzip();
+    let gather_seconds = t.elapsed().as_secs_f64();
     let per_patch = |f: &dyn Fn(usize) -> Vec3| leaf_of.iter().map(|&k| f(k as usize)).collect();
     let radiosity = per_patch(&|k| flat.radiosity[flat.leaves[k] as usize]);
     let stats = Stats {
@@ -351,11 +419,17 @@ pub fn solve(
             .max()
             .unwrap_or(0),
         passes,
+        display_seconds,
+        gather_seconds,
     };
     Ok(Hierarchy {
         irradiance: per_patch(&|k| gathered[k].0),
         indirect: per_patch(&|k| gathered[k].1),
         mesh,
+        vertices: Gathered {
+            radiosity: vertex_radiosity,
+            indirect: vertex_indirect,
+        },
         solution: Solution {
             radiosity,
             ambient: Vec3::ZERO,

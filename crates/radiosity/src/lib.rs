@@ -67,7 +67,7 @@ pub use form_factor::{
     FormFactorMethod, FormFactors, enforce_reciprocity, reciprocity_error, row_sums,
 };
 #[doc(inline)]
-pub use hierarchy::Hierarchical;
+pub use hierarchy::{Gathered, Hierarchical};
 #[doc(inline)]
 pub use mesh::{Meshing, Patch, PatchMesh};
 pub use radiosity::{Radiosity, Solved};

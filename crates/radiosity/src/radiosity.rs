@@ -9,7 +9,7 @@ use strahl_scene::{Scene, Unlit};
 
 use crate::RadiosityError;
 use crate::form_factor::{FormFactorMethod, FormFactors, enforce_reciprocity};
-use crate::hierarchy::{self, Hierarchical, Stats};
+use crate::hierarchy::{self, Gathered, Hierarchical, Stats};
 use crate::mesh::{Meshing, PatchMesh};
 use crate::solve::{Settings, Solution, Solver, System, shoot, solve};
 
@@ -79,10 +79,10 @@ pub struct Solved {
     pub solve_seconds: f64,
     /// For hierarchical radiosity, the hierarchy's size and passes.
     pub hierarchy: Option<Stats>,
-    /// For hierarchical radiosity, each patch's irradiance from reflected light `Σ F (B − E)`
-    /// (gathered over its leaf's links; without it, radiosity + ray tracing computes it from
-    /// the form-factor matrix).
-    pub indirect: Option<Vec<Vec3>>,
+    /// For hierarchical radiosity, the final gather at the mesh's vertices: the radiosity
+    /// shown, and the indirect light of radiosity + ray tracing (without it, that is computed
+    /// from the form-factor matrix).
+    pub vertices: Option<Gathered>,
     /// Set when no patch emits ([`Scene::unlit`] with
     /// [`LightUse::Emitters`](strahl_scene::LightUse::Emitters)): every
     /// radiosity is 0 and the image is black but for the background.
@@ -133,7 +133,7 @@ impl Radiosity {
                 form_factor_seconds: seconds - solve_seconds,
                 solve_seconds,
                 hierarchy: Some(solved.stats),
-                indirect: Some(solved.indirect),
+                vertices: Some(solved.vertices),
                 unlit,
             });
         }
@@ -170,7 +170,7 @@ impl Radiosity {
                 form_factor_seconds: ff_seconds,
                 solve_seconds: total - ff_seconds,
                 hierarchy: None,
-                indirect: None,
+                vertices: None,
                 unlit,
             });
         }
@@ -200,7 +200,7 @@ impl Radiosity {
             form_factor_seconds: ff_seconds,
             solve_seconds,
             hierarchy: None,
-            indirect: None,
+            vertices: None,
             unlit,
         })
     }
@@ -227,6 +227,21 @@ impl Solved {
         (0..self.mesh.len())
             .map(|i| self.solution.display(i, &self.mesh.reflectance))
             .collect()
+    }
+
+    /// The radiance `L = B/π` at each vertex of the mesh, as shown: the final gather's
+    /// ([`Solved::vertices`]), else the area-weighted mean of the vertex's patches
+    /// ([`PatchMesh::vertex_values`]).
+    #[must_use]
+    pub fn vertex_radiance(&self) -> Vec<Vec3> {
+        match &self.vertices {
+            Some(g) => g
+                .radiosity
+                .iter()
+                .map(|b| *b / std::f32::consts::PI)
+                .collect(),
+            None => self.mesh.vertex_values(&self.radiance()),
+        }
     }
 
     /// The radiance `L = B/π` of each patch (Lambertian), as shown.

@@ -59,6 +59,101 @@ fn furnace() {
         stats.leaves, stats.links, stats.levels
     );
     assert!(worst <= 1e-4, "{worst}");
+    furnace_vertices(&s, "6 emitters, each whole");
+    // Cut into a grid first, the cube has more than 16 emitting polygons: the vertices' direct
+    // light then comes from their leaves' links.
+    let s = run(
+        &scene,
+        Hierarchical {
+            points: 8,
+            base: 150,
+            ..Hierarchical::default()
+        },
+    );
+    let roots = s.hierarchy.as_ref().expect("hierarchical").roots;
+    assert!(roots > 16, "{roots} roots");
+    furnace_vertices(&s, "emitters by the links");
+}
+
+/// The final gather in the furnace: at every vertex the point factors to all sources add up to
+/// 1 (the contour sum in f32, its error about 10⁻⁶), the direct light's rays are all open, so
+/// `H_indirect = Σ F (B − E) = 1` and `B = E + ρ (1 + 1) = 2`, within the 10⁻⁴.
+fn furnace_vertices(s: &Solved, what: &str) {
+    let g = s.vertices.as_ref().expect("gathered");
+    assert_eq!(g.radiosity.len(), s.mesh.positions.len());
+    let worst = |v: &[Vec3], want: f32| {
+        v.iter()
+            .map(|b| (*b - Vec3::splat(want)).abs().max_element())
+            .fold(0.0_f32, f32::max)
+    };
+    let (b, h) = (worst(&g.radiosity, 2.0), worst(&g.indirect, 1.0));
+    eprintln!(
+        "furnace vertices ({what}): {} of them, worst |B − 2| = {b:.2e}, |H_ind − 1| = {h:.2e}",
+        g.radiosity.len()
+    );
+    assert!(b <= 1e-4 && h <= 1e-4, "{what}: {b}, {h}");
+}
+
+/// The final gather's direct light against the closed form: the floor square lit by the unit
+/// square one unit above it (E = 1, nothing else reflects) has at each vertex `B = ½ F(x)`,
+/// `F` the factor from a point to the parallel square, by superposition of four corner
+/// rectangles ([`differential_to_parallel_rectangle`]). The gather evaluates a vertex a
+/// thousandth of the way to its leaf's centre, at most `δ = 10⁻³ · √½` from it, so each
+/// vertex is allowed `√2 ·` the largest change of `F` over `δ` along the axes, plus 10⁻⁵ for
+/// the f32 contour sum.
+#[test]
+fn final_gather_against_point_factors() {
+    use strahl_radiosity::closed_form::differential_to_parallel_rectangle as corner;
+    let v = |x: f32, y: f32, z: f32| Vec3::new(x, y, z);
+    let floor = quad(v(0., 0., 0.), v(1., 0., 0.), v(1., 1., 0.), v(0., 1., 0.));
+    let top = quad(v(0., 0., 1.), v(0., 1., 1.), v(1., 1., 1.), v(1., 0., 1.));
+    let scene = builder()
+        .material("half", Material::diffuse(Vec3::splat(0.5)))
+        .material(
+            "lamp",
+            Material::emissive(Vec3::splat(1.0 / std::f32::consts::PI)),
+        )
+        .object(strahl_scene::ObjectDesc::mesh("a", floor, "half"))
+        .object(strahl_scene::ObjectDesc::mesh("b", top, "lamp"))
+        .build()
+        .expect("valid");
+    // A tight tolerance, so that the floor is refined and has vertices inside it.
+    let h = Hierarchical {
+        tolerance: 0.002,
+        ..Hierarchical::default()
+    };
+    let s = run(&scene, h);
+    let g = s.vertices.as_ref().expect("gathered");
+    let f = |x: f64, y: f64| {
+        let (x, y) = (x.clamp(0.0, 1.0), y.clamp(0.0, 1.0));
+        corner(x, y, 1.0)
+            + corner(1.0 - x, y, 1.0)
+            + corner(x, 1.0 - y, 1.0)
+            + corner(1.0 - x, 1.0 - y, 1.0)
+    };
+    let delta = 1e-3 * 0.5_f64.sqrt();
+    let (mut worst, mut count) = (0.0_f64, 0);
+    for (k, p) in s.mesh.positions.iter().enumerate() {
+        if p.z != 0.0 {
+            continue;
+        }
+        let (x, y) = (f64::from(p.x), f64::from(p.y));
+        let want = f(x, y);
+        let slope = [(delta, 0.0), (-delta, 0.0), (0.0, delta), (0.0, -delta)]
+            .iter()
+            .map(|(dx, dy)| (f(x + dx, y + dy) - want).abs())
+            .fold(0.0_f64, f64::max);
+        let got = 2.0 * f64::from(g.radiosity[k].x);
+        let error = (got - want).abs();
+        assert!(
+            error <= 2.0_f64.sqrt() * slope + 1e-5,
+            "vertex {p}: {got} against {want}"
+        );
+        worst = worst.max(error / want);
+        count += 1;
+    }
+    assert!(count > 9, "{count} floor vertices");
+    eprintln!("final gather: {count} floor vertices, worst relative error {worst:.1e}");
 }
 
 /// `a` lit by `b` (E = 1, ρ_a = 0.5, nothing else reflects): the area-weighted mean of `a`'s
@@ -147,7 +242,8 @@ fn howell_squares() {
 /// radiosity, which conserves power only where `B` is uniform over the source; the source
 /// tolerance bounds each link's error, so with it at 10⁻⁴ of `Ē` (and 8 × 8 quadrature points,
 /// residual 10⁻⁷) the balance holds within 10⁻⁴ of the emitted power. (With
-/// `Hierarchical::default()` it is 5.1·10⁻⁴: measured, not asserted.)
+/// `Hierarchical::default()` it is 1.4·10⁻⁴, escaped 1.4·10⁻⁴ of the emitted power: measured,
+/// not asserted.)
 #[test]
 fn energy_balance() {
     let lamp = Material::diffuse(Vec3::splat(0.5)).with_emission(Vec3::splat(3.0));
@@ -221,6 +317,8 @@ fn deterministic_across_threads() {
     assert_eq!(one.solution.radiosity, two.solution.radiosity);
     assert_eq!(one.solution.radiosity, four.solution.radiosity);
     assert_eq!(one.mesh, two.mesh);
+    assert_eq!(one.vertices, two.vertices);
+    assert_eq!(one.vertices, four.vertices);
     assert_eq!(
         one.hierarchy,
         four.hierarchy.map(|mut s| {
@@ -233,6 +331,8 @@ fn deterministic_across_threads() {
                 p.refine_seconds = q.refine_seconds;
                 p.solve_seconds = q.solve_seconds;
             }
+            let o = one.hierarchy.as_ref().expect("stats");
+            (s.display_seconds, s.gather_seconds) = (o.display_seconds, o.gather_seconds);
             s
         })
     );

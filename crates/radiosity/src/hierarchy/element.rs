@@ -104,6 +104,8 @@ pub(super) struct Link {
     pub(super) spread: f32,
     /// Whether some but not all of the visibility rays were blocked.
     pub(super) partial: bool,
+    /// The visible fraction of the source, which `f` includes.
+    pub(super) visible: f32,
     /// The shares of the factor that the source's four children take (their point factors
     /// from the receiver's centre, normalised), so that the link gathers `f Σ w_c B_c`; or
     /// [`NO_WEIGHTS`], to gather `f B_s`.

@@ -24,6 +24,8 @@ pub(super) struct Flat {
     pub(super) f: Vec<f32>,
     /// Per link, the source's children's shares (negative: the source's mean).
     pub(super) weights: Vec<[f32; 4]>,
+    /// Per link, the visible fraction its factor includes.
+    pub(super) visible: Vec<f32>,
 }
 
 impl Flat {
@@ -47,6 +49,7 @@ impl Flat {
             source: Vec::new(),
             f: Vec::new(),
             weights: Vec::new(),
+            visible: Vec::new(),
             offsets,
         };
         for (t, tree) in trees.iter().enumerate() {
@@ -66,6 +69,7 @@ impl Flat {
                             .push(flat.offsets[l.source.tree as usize] + l.source.element);
                         flat.f.push(l.f);
                         flat.weights.push(l.weights);
+                        flat.visible.push(l.visible);
                     }
                     flat.start.push(flat.source.len() as u32);
                 }

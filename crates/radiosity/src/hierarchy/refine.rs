@@ -8,7 +8,7 @@ use strahl_sampling::hash::hash4;
 
 use super::Hierarchical;
 use super::element::{Element, Id, Link, NO_WEIGHTS, NONE, Tree};
-use crate::analytic::{point_to_polygon, polygon_to_polygon};
+use crate::analytic::{contour_f32, point_to_polygon, polygon_to_polygon_f32};
 use crate::raycast::PolygonSampler;
 
 /// What every tree's refinement reads: the previous pass's trees and solution.
@@ -175,7 +175,8 @@ fn evaluate(
     {
         return None;
     }
-    let unoccluded = polygon_to_polygon(receiver.polygon(), emitter.polygon(), ctx.settings.points);
+    let unoccluded =
+        polygon_to_polygon_f32(receiver.polygon(), emitter.polygon(), ctx.settings.points);
     if unoccluded.is_nan() || unoccluded <= 0.0 {
         return None;
     }
@@ -200,6 +201,7 @@ fn evaluate(
             f: (unoccluded * fraction).min(1.0),
             spread: 0.0,
             partial,
+            visible: fraction,
             weights: weights(ctx, receiver, rn, source),
         });
     }
@@ -227,32 +229,23 @@ fn evaluate(
         f: (unoccluded * fraction).min(1.0),
         spread,
         partial,
+        visible: fraction,
         weights: weights(ctx, receiver, rn, source),
     })
 }
 
 /// The point factor from `p` (normal `n`) to `polygon` for the estimates (the spread and the
-/// children's weights), in f32: the contour sum where the polygon lies wholly in front of
+/// children's weights), in f32: the contour sum where no vertex of the polygon lies behind
 /// `p`'s tangent plane, else [`point_to_polygon`] (which clips).
-fn estimate(p: Vec3, n: Vec3, polygon: &[Vec3]) -> f32 {
+pub(super) fn estimate(p: Vec3, n: Vec3, polygon: &[Vec3]) -> f32 {
     let mut rel = [Vec3::ZERO; 4];
     for (r, v) in rel.iter_mut().zip(polygon) {
         *r = *v - p;
-        if n.dot(*r) <= 0.0 {
+        if n.dot(*r) < 0.0 {
             return point_to_polygon(p, n, polygon);
         }
     }
-    let rel = &rel[..polygon.len()];
-    let mut sum = 0.0_f32;
-    for (i, &a) in rel.iter().enumerate() {
-        let b = rel[(i + 1) % rel.len()];
-        let c = a.cross(b);
-        let len = c.length();
-        if len > 0.0 {
-            sum += len.atan2(a.dot(b)) * n.dot(c) / len;
-        }
-    }
-    (sum / std::f32::consts::TAU).abs()
+    contour_f32(n, &rel[..polygon.len()])
 }
 
 /// How the factor to `source` divides among its children, by the point factors from the
