@@ -117,9 +117,11 @@
 //! too: the point factors to all of a leaf's sources add up to 1. The indirect irradiance
 //! `H_indirect` at the vertices is what radiosity + ray tracing interpolates ([`Gathered`]).
 //!
-//! Measured on the Cornell box against Mitsuba (`cargo bench --bench hierarchy`), the gather
-//! took the Gouraud image's error from 1.26 % to 0.87 % MAE / mean, against fans whose centres
-//! showed their leaf's radiosity and whose corners the mean of their leaves', for about 0.2 s.
+//! Measured on the Cornell box against Mitsuba's 8192-spp reference (`cargo bench --bench
+//! hierarchy`), the gather took the Gouraud image's error from 1.26 % to 0.90 % MAE / mean at
+//! otherwise equal settings (against fans whose centres showed their leaf's radiosity and whose
+//! corners the mean of their leaves'), for about 0.2 s; recasting the partly occluded links
+//! from the vertex took 0.91 % to 0.87 %.
 //!
 //! # Determinism
 //!
