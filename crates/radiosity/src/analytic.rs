@@ -226,8 +226,7 @@ pub fn polygon_to_polygon(receiver: &[Vec3], emitter: &[Vec3], points: u32) -> f
 /// contour sum's `f32` rounding costs about 10⁻⁶ of the factor.
 pub(crate) fn polygon_to_polygon_f32(receiver: &[Vec3], emitter: &[Vec3], points: u32) -> f32 {
     let exact = || polygon_to_polygon(receiver, emitter, points);
-    let (nr, ne) = (newell(receiver), newell(emitter));
-    let (Some((nr, _)), Some((ne, _))) = (nr, ne) else {
+    let (Some(nr), Some(ne)) = (newell(receiver), newell(emitter)) else {
         return exact();
     };
     let Some(rule) = SMALL_RULES.get_or_init(small_rules).get(points as usize) else {
@@ -289,7 +288,7 @@ pub(crate) fn polygon_to_polygon_f32(receiver: &[Vec3], emitter: &[Vec3], points
 }
 
 /// `|Σ γᵢ n̂·ĝᵢ| / 2π` over the polygon `rel` (vertices relative to the receiving point), in
-/// `f32` and unclipped: the point factor where the whole polygon lies in front of the point.
+/// `f32` and unclipped: the point factor where no vertex lies behind the point's tangent plane.
 pub(crate) fn contour_f32(n: Vec3, rel: &[Vec3]) -> f32 {
     let mut sum = 0.0_f32;
     for (i, &a) in rel.iter().enumerate() {
@@ -306,7 +305,8 @@ pub(crate) fn contour_f32(n: Vec3, rel: &[Vec3]) -> f32 {
 /// `atan2(y, x)` for `y ≥ 0`, an angle in `[0, π]`, in `f32`: the arctangent of `t ∈ [0, 1]`
 /// (the smaller of `y` and `|x|` over the larger) by the odd polynomial `t P(t²)` of degree
 /// 15, fitted to the relative error (at most 1.0·10⁻⁷; about 2·10⁻⁷ rad in `f32` arithmetic),
-/// then reflected into its octant. Four times cheaper than `f32::atan2` in the contour sums.
+/// then reflected into its octant. It replaces `f32::atan2` in the contour sums, where libm's
+/// `atanf` had taken 16 % of the hierarchy bench's profile.
 pub(crate) fn angle(y: f32, x: f32) -> f32 {
     const P: [f32; 8] = [
         9.999_999e-1,
@@ -336,9 +336,8 @@ pub(crate) fn angle(y: f32, x: f32) -> f32 {
     if x < 0.0 { std::f32::consts::PI - a } else { a }
 }
 
-/// The unit normal and area of a planar polygon in `f32` (Newell's area vector); `None` if
-/// degenerate.
-fn newell(poly: &[Vec3]) -> Option<(Vec3, f32)> {
+/// The unit normal of a planar polygon in `f32` (Newell's area vector); `None` if degenerate.
+fn newell(poly: &[Vec3]) -> Option<Vec3> {
     if poly.len() < 3 {
         return None;
     }
@@ -347,7 +346,7 @@ fn newell(poly: &[Vec3]) -> Option<(Vec3, f32)> {
         .map(|k| (poly[k] - o).cross(poly[k + 1] - o))
         .sum();
     let len = twice.length();
-    (len > 0.0 && len.is_finite()).then(|| (twice / len, 0.5 * len))
+    (len > 0.0 && len.is_finite()).then(|| twice / len)
 }
 
 /// The rules of 0 to 16 points, computed once (the rule of 0 points is empty).

@@ -107,16 +107,7 @@ fn final_gather_against_point_factors() {
     let v = |x: f32, y: f32, z: f32| Vec3::new(x, y, z);
     let floor = quad(v(0., 0., 0.), v(1., 0., 0.), v(1., 1., 0.), v(0., 1., 0.));
     let top = quad(v(0., 0., 1.), v(0., 1., 1.), v(1., 1., 1.), v(1., 0., 1.));
-    let scene = builder()
-        .material("half", Material::diffuse(Vec3::splat(0.5)))
-        .material(
-            "lamp",
-            Material::emissive(Vec3::splat(1.0 / std::f32::consts::PI)),
-        )
-        .object(strahl_scene::ObjectDesc::mesh("a", floor, "half"))
-        .object(strahl_scene::ObjectDesc::mesh("b", top, "lamp"))
-        .build()
-        .expect("valid");
+    let scene = lit(floor, top);
     // A tight tolerance, so that the floor is refined and has vertices inside it.
     let h = Hierarchical {
         tolerance: 0.002,
@@ -156,10 +147,9 @@ fn final_gather_against_point_factors() {
     eprintln!("final gather: {count} floor vertices, worst relative error {worst:.1e}");
 }
 
-/// `a` lit by `b` (E = 1, ρ_a = 0.5, nothing else reflects): the area-weighted mean of `a`'s
-/// radiosity is ½ F_ab.
-fn lit_mean(a: strahl_scene::Mesh, b: strahl_scene::Mesh) -> f64 {
-    let scene = builder()
+/// `a` (ρ = 0.5) lit by `b` (E = 1, ρ = 0), nothing else in the scene.
+fn lit(a: strahl_scene::Mesh, b: strahl_scene::Mesh) -> strahl_scene::Scene {
+    builder()
         .material("half", Material::diffuse(Vec3::splat(0.5)))
         .material(
             "lamp",
@@ -168,7 +158,12 @@ fn lit_mean(a: strahl_scene::Mesh, b: strahl_scene::Mesh) -> f64 {
         .object(strahl_scene::ObjectDesc::mesh("a", a, "half"))
         .object(strahl_scene::ObjectDesc::mesh("b", b, "lamp"))
         .build()
-        .expect("valid");
+        .expect("valid")
+}
+
+/// `a` lit by `b` ([`lit`]): the area-weighted mean of `a`'s radiosity is ½ F_ab.
+fn lit_mean(a: strahl_scene::Mesh, b: strahl_scene::Mesh) -> f64 {
+    let scene = lit(a, b);
     let s = run(
         &scene,
         Hierarchical {
