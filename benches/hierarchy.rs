@@ -82,26 +82,34 @@ fn solve(scene: &Scene, r: &Radiosity) -> (Solved, f64) {
     (s, t.elapsed().as_secs_f64())
 }
 
+/// `target/peers/{file}`, if made (`tools/peers/README.md`).
+fn peer(file: &str) -> Option<Image> {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/peers");
+    strahl::io::image::read_exr(format!("{dir}/{file}")).ok()
+}
+
 fn reference() -> Option<Image> {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/target/peers/mitsuba_gi_ref.exr"
-    );
-    let r = strahl::io::image::read_exr(path).ok();
+    let r = peer("mitsuba_gi_ref.exr");
     if r.is_none() {
-        println!("\nMitsuba 3: {path} not found; skipped (tools/peers/README.md).");
+        println!(
+            "\nMitsuba 3: target/peers/mitsuba_gi_ref.exr not found; skipped (tools/peers/README.md)."
+        );
     }
     r
 }
 
-/// The 65 536-spp reference, if made (`tools/peers/README.md`): the 8192-spp one's own noise
-/// is about 0.43 % MAE / mean, close to the goals.
+/// The 65 536-spp reference, if made: the 8192-spp one's own noise is about 0.43 % MAE /
+/// mean, close to the goals.
 fn deep_reference() -> Option<Image> {
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/target/peers/mitsuba_gi_deep.exr"
-    );
-    strahl::io::image::read_exr(path).ok()
+    peer("mitsuba_gi_deep.exr")
+}
+
+/// With `HR_DUMP=1`, writes `image` as `target/bench/{name}.exr`.
+fn dump(name: &str, image: &Image) {
+    if env("HR_DUMP", 0) == 1 {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
+        strahl::io::image::write_exr(format!("{dir}/{name}.exr"), image).expect("exr");
+    }
 }
 
 /// The tracer's samples per pixel in the combined pipeline.
@@ -198,9 +206,10 @@ fn mitsuba() {
         // The tracer alone (its samples are the combined renders'): their difference is the
         // indirect light without the tracer's noise.
         let geometry = strahl::geometry_of(&scene);
-        let image = tracer().render(&scene, &geometry).film.to_image();
-        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
-        strahl::io::image::write_exr(format!("{dir}/hr_direct.exr"), &image).expect("exr");
+        dump(
+            "hr_direct",
+            &tracer().render(&scene, &geometry).film.to_image(),
+        );
     }
     for _ in 0..rounds {
         for (k, (_, r)) in configs.iter().enumerate() {
@@ -210,10 +219,7 @@ fn mitsuba() {
             for (e, (_, r)) in errors[k].iter_mut().zip(&references) {
                 e.0 = error(&image, r, &mask);
             }
-            if env("HR_DUMP", 0) == 1 {
-                let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
-                strahl::io::image::write_exr(format!("{dir}/hr_{k}.exr"), &image).expect("exr");
-            }
+            dump(&format!("hr_{k}"), &image);
             sizes[k] = describe(&s);
             stages[k] = breakdown(&s);
             let combined = strahl::combined::RadiosityTrace {
@@ -227,11 +233,7 @@ fn mitsuba() {
             for (e, (_, r)) in errors[k].iter_mut().zip(&references) {
                 e.1 = error(&image, r, &mask);
             }
-            if env("HR_DUMP", 0) == 1 {
-                let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
-                strahl::io::image::write_exr(format!("{dir}/hr_{k}_combined.exr"), &image)
-                    .expect("exr");
-            }
+            dump(&format!("hr_{k}_combined"), &image);
         }
     }
     for (k, (name, _)) in configs.iter().enumerate() {
@@ -269,11 +271,7 @@ fn mitsuba() {
 }
 
 fn main() {
-    let only: Vec<String> = std::env::args()
-        .skip(1)
-        .filter(|a| !a.starts_with('-'))
-        .collect();
-    let want = |s: &str| only.is_empty() || only.iter().any(|o| o == s);
+    let want = shared::wanted();
     if want("mitsuba") {
         mitsuba();
     }

@@ -306,11 +306,7 @@ fn mitsuba() {
 }
 
 fn main() {
-    let only: Vec<String> = std::env::args()
-        .skip(1)
-        .filter(|a| !a.starts_with('-'))
-        .collect();
-    let want = |s: &str| only.is_empty() || only.iter().any(|o| o == s);
+    let want = shared::wanted();
     if want("mitsuba") {
         mitsuba();
     }

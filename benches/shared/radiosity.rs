@@ -1,11 +1,20 @@
-//! What the radiosity benches share: the Gouraud display, the error against a reference,
-//! medians and CSV output.
+//! What the radiosity benches share: the parts asked for, the Gouraud display, the error
+//! against a reference, medians and CSV output.
 
 use strahl::radiosity::Solved;
 use strahl::radiosity::display::render;
 use strahl::raster::Pipeline;
 use strahl::sampling::{Pattern, PixelPattern};
 use strahl::scene::{Comparison, Image, Scene};
+
+/// Whether the command line asks for part `s` (every part when it names none).
+pub(crate) fn wanted() -> impl Fn(&str) -> bool {
+    let only: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    move |s| only.is_empty() || only.iter().any(|o| o == s)
+}
 
 pub(crate) fn median(mut v: Vec<f64>) -> f64 {
     v.sort_by(f64::total_cmp);
