@@ -55,6 +55,7 @@ use strahl_sampling::Pattern;
 use strahl_scene::Scene;
 
 use crate::light::DirectLight;
+use crate::path::Roulette;
 use crate::render::{Cancelled, Control, Render};
 use crate::view::DistSettings;
 use crate::whitted::Whitted;
@@ -163,6 +164,18 @@ impl Distributed {
         control: &Control<'_>,
         ambient: Option<&dyn crate::Ambient>,
     ) -> Result<Render, Cancelled> {
+        self.frame_with(scene, geometry, control, ambient, None)
+    }
+
+    /// The distributed tracer's frame, or with `path` the path tracer's.
+    pub(crate) fn frame_with(
+        &self,
+        scene: &Scene,
+        geometry: &dyn Intersect,
+        control: &Control<'_>,
+        ambient: Option<&dyn crate::Ambient>,
+        path: Option<Roulette>,
+    ) -> Result<Render, Cancelled> {
         assert!(self.light_samples > 0, "light_samples must be at least 1");
         let stratified = self.stratified && self.base.adaptive.is_none();
         let spp = if stratified {
@@ -177,6 +190,7 @@ impl Distributed {
             spp,
             sobol,
             direct: self.direct,
+            path,
         };
         self.base
             .render_frame(scene, geometry, control, Some(dist), ambient)

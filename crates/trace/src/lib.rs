@@ -7,6 +7,10 @@
 //!   supersampling;
 //! - [`Distributed`]: distributed ray tracing (Cook, Porter and Carpenter 1984): glossy
 //!   reflection and refraction, soft shadows from area lights, depth of field, motion blur;
+//! - [`PathTracer`]: path tracing (Kajiya 1986) from the distributed tracer's parts: the direct light
+//!   at every vertex by the same estimator, one bounce per vertex sampled from the surface's
+//!   lobes and combined with the light samples by multiple importance sampling, Russian
+//!   roulette ([`Roulette`]) in place of a depth cap: indirect light on every surface;
 //! - [`DirectLight`]: how it estimates the direct light of area lights — light samples
 //!   through a light tree and uniform in solid angle (spherical triangles and rectangles,
 //!   cosine-warped), BRDF samples, multiple importance sampling ([`Strategy`],
@@ -29,10 +33,12 @@
 //! has an example per crate).
 
 pub mod ambient;
+mod bounce;
 mod cutout;
 pub mod distributed;
 mod light;
 pub mod optics;
+pub mod path;
 mod recursion;
 mod render;
 mod sampler;
@@ -46,8 +52,10 @@ pub use ambient::Ambient;
 #[doc(inline)]
 pub use distributed::Distributed;
 pub use light::{DirectLight, EmitterSampling, LightSelection, Strategy};
+#[doc(inline)]
+pub use path::{PathTracer, Roulette};
 pub use render::{Cancelled, Control, Progress, Render};
-pub use stats::{LightMethods, RayCounts, RenderStats, SampleCounts, StopCounts};
+pub use stats::{LightMethods, PATH_LENGTH_BINS, RayCounts, RenderStats, SampleCounts, StopCounts};
 pub use tree::{RayKind, RayNode, RayTree, Stop};
 #[doc(inline)]
 pub use whitted::{Adaptive, Whitted};

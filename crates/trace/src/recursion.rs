@@ -1,20 +1,30 @@
-//! The recursion both tracers share (Whitted 1980; Cook, Porter and Carpenter 1984), configured
-//! by [`Whitted`] (whose docs give the formula) and, for the distributed tracer, a sampler.
+//! The vertex all tracers share (Whitted 1980; Cook et al. 1984; Kajiya 1986), configured by
+//! [`Whitted`] (whose docs give the formula): the recursion of Whitted and distributed ray
+//! tracing, the path tracer's loop ([`PathTracer`](crate::PathTracer)).
 
 use glam::Vec3;
-use strahl_geometry::{Frame, Intersect, Ray, SurfacePoint};
+use strahl_geometry::{Intersect, Ray, SurfacePoint};
 
+use crate::bounce::{self, Choice, End, Vertex, Walk, glossy};
 use crate::cutout::Cutouts;
-use strahl_sampling::warp::square_to_phong_lobe;
 use strahl_scene::PointSource;
 
-use crate::light::{self, Shading};
+use crate::light::{self, Lobes, Mis, Shading};
 use crate::optics::{fresnel_dielectric, reflect, refract};
 use crate::sampler::Dist;
 use crate::stats::RenderStats;
 use crate::tree::{RayKind, RayNode, RayTree, Stop};
 use crate::view::View;
 use crate::whitted::Whitted;
+
+/// What a vertex leads to.
+pub(crate) enum Step {
+    /// The path goes on along this ray.
+    Next(Ray),
+    /// The radiance along the ray that hit the vertex (for the path tracer: the path's
+    /// whole estimate).
+    Done(Vec3),
+}
 
 /// The recursion's per-ray context.
 pub(crate) struct Trace<'r> {
@@ -24,17 +34,15 @@ pub(crate) struct Trace<'r> {
     pub(crate) dist: Option<&'r mut Dist>,
 }
 
-/// A direction in the cosⁿ lobe around the unit direction `ideal`.
-fn glossy(dist: &mut Dist, ideal: Vec3, gloss: f32, stats: &mut RenderStats) -> Vec3 {
-    stats.drawn.gloss += 1;
-    Frame::from_z(ideal).to_world(square_to_phong_lobe(dist.next_2d(), gloss))
-}
-
 impl Whitted {
     #[allow(clippy::too_many_arguments)]
     /// The radiance along `ray` (a ray of `kind` at `depth` with path weight `weight`),
     /// recording into the tree when one is given. `parent` is the spawning node.
-    pub(crate) fn trace(
+    ///
+    /// Whitted and distributed (`PATH` false): one [`Whitted::vertex`], whose reflection and
+    /// refraction rays recurse. The path tracer (`PATH` true, with the view's roulette): the
+    /// same vertex in a loop, from vertex to vertex along one path, `weight` its throughput.
+    pub(crate) fn trace<const PATH: bool>(
         &self,
         view: &View<'_>,
         ray: &Ray,
@@ -44,6 +52,49 @@ impl Whitted {
         parent: Option<usize>,
         cx: &mut Trace<'_>,
     ) -> Vec3 {
+        let mut walk = Walk::new(weight);
+        if !PATH {
+            return match self.vertex::<false>(view, ray, depth, weight, kind, parent, cx, &mut walk)
+            {
+                Step::Next(_) => unreachable!("only paths go on"),
+                Step::Done(l) => l,
+            };
+        }
+        let (mut ray, mut depth) = (*ray, depth);
+        loop {
+            match self.vertex::<true>(view, &ray, depth, weight, kind, parent, cx, &mut walk) {
+                Step::Next(next) => {
+                    ray = next;
+                    depth += 1;
+                }
+                Step::Done(l) => return l,
+            }
+        }
+    }
+
+    #[allow(clippy::too_many_arguments)]
+    /// One vertex: the hit along `ray`, its emission and local model (the direct light), and
+    /// then for Whitted and distributed the reflection and refraction rays (by recursion:
+    /// [`Step::Done`] with the radiance), for the path tracer one lobe on ([`Step::Next`]
+    /// with the next ray, `walk` updated) or the end of the path ([`Step::Done`] with all it
+    /// gathered).
+    #[inline(always)]
+    fn vertex<const PATH: bool>(
+        &self,
+        view: &View<'_>,
+        ray: &Ray,
+        depth: u32,
+        weight: Vec3,
+        kind: RayKind,
+        parent: Option<usize>,
+        cx: &mut Trace<'_>,
+        walk: &mut Walk,
+    ) -> Step {
+        let roulette = if PATH {
+            view.dist.as_ref().and_then(|d| d.path)
+        } else {
+            None
+        };
         let node = cx.tree.as_deref_mut().map(|t| {
             t.nodes.push(RayNode {
                 kind,
@@ -66,8 +117,14 @@ impl Whitted {
         let Some(hit) = geometry.intersect(ray) else {
             cx.stats.stops.no_hit += 1;
             let background = view.scene.escaped(ray.direction);
+            if roulette.is_some() {
+                cx.stats.path_ended(depth);
+                let w = walk.escape_weight(view, ray.direction.normalize());
+                cx.stats.drawn.mis_weighted += u64::from(w > 0.0 && w < 1.0);
+                return Step::Done(walk.sum + walk.throughput * (background * w));
+            }
             self.finish(cx, node, None, None, background, weight, Stop::NoHit);
-            return background;
+            return Step::Done(background);
         };
         let prim = &view.primitives[hit.primitive as usize];
         // A moving primitive is where it is at the ray's time.
@@ -83,8 +140,8 @@ impl Whitted {
         let d = ray.direction.normalize();
         let (material, shading, lit) = view.surface(&hit, &at, shift, ray, depth);
         let front = at.normal.dot(d) < 0.0;
-        // `g` decides sides (the geometric normal, toward the viewer), `n` shades: the shading
-        // normal turned the same way, unless it faces away from the viewer.
+        // `g` decides sides (the geometric normal, toward the viewer), `n` shades: the
+        // shading normal turned the same way, unless it faces away from the viewer.
         let g = if front { at.normal } else { -at.normal };
         let n = match shading {
             Some(s) => {
@@ -102,24 +159,29 @@ impl Whitted {
             at
         };
         let mut radiance = if front { material.emission } else { Vec3::ZERO };
-        let ambient = match view.ambient {
-            Some(a) if material.diffuse != Vec3::ZERO => a.ambient(at.point, n, hit.primitive),
-            Some(_) => Vec3::ZERO,
-            None => view.scene.ambient(),
-        };
-        // Whitted's approximation of the environment: its unoccluded irradiance E(n)/π as an
-        // ambient term (the distributed tracer samples it instead).
-        let ambient = match view.environment {
-            Some(e) if cx.dist.is_none() && material.diffuse != Vec3::ZERO => {
-                ambient + e.irradiance(n) / std::f32::consts::PI
-            }
-            _ => ambient,
-        };
-        radiance += ambient * material.diffuse;
+        if roulette.is_some() && front && walk.bounce.is_some() && material.is_emissive() {
+            let w = walk.emission_weight(view, hit.primitive, d, at.point);
+            cx.stats.drawn.mis_weighted += u64::from(w > 0.0 && w < 1.0);
+            radiance *= w;
+        }
+        // The ambient term stands in for indirect light, which the path tracer traces.
+        if roulette.is_none() {
+            radiance += self.ambient(view, &material, at.point, n, hit.primitive, cx);
+        }
+        // The path tracer needs the shares before the local model (whether its next ray
+        // may sample the local model's lobes); the others after it.
+        let shares = PATH.then(|| self.shares(&material, d, n, g, front, smooth));
+        let choice = shares.and_then(|(kr, kt, ..)| Choice::new(&material, kr, kt));
+        let continuation = choice
+            .filter(|c| c.local > 0.0 && depth < self.max_depth)
+            .map(|c| c.local);
+        let mut mis = Mis::default();
+        let mut env_samples = 0;
+        let mut lobes = None;
 
-        // The local model, at every light that is visible: point lights (and, for Whitted,
-        // area lights as points) by one shadow ray each, area lights of the distributed
-        // tracer by the direct-light estimator.
+        // The local model, at every light that is visible: point lights (and, for
+        // Whitted, area lights as points) by one shadow ray each, area lights of the
+        // distributed tracer by the direct-light estimator.
         if material.diffuse != Vec3::ZERO || material.specular != Vec3::ZERO {
             let sampled = cx.dist.is_some();
             for light in &view.lights {
@@ -170,30 +232,34 @@ impl Whitted {
                 }
             }
             if let (Some(dist), Some(settings)) = (cx.dist.as_deref_mut(), view.dist.as_ref()) {
+                // The path tracer's continuation samples them too: computed once here. (The
+                // estimators compute their own for the distributed tracer, which measured
+                // 1.4 % faster so.)
+                if PATH {
+                    lobes = Lobes::new(&material, n, d);
+                }
+                let shading = Shading {
+                    at: &lit,
+                    normal: n,
+                    geometric: g,
+                    eye: d,
+                    material: &material,
+                    primitive: hit.primitive,
+                    time: ray.time,
+                    depth,
+                    lobes,
+                };
                 if let Some(env) = &view.env {
-                    let shading = Shading {
-                        at: &lit,
-                        normal: n,
-                        geometric: g,
-                        eye: d,
-                        material: &material,
-                        primitive: hit.primitive,
-                        time: ray.time,
-                        depth,
-                    };
-                    radiance += env.direct(geometry, &shading, dist, cx.stats);
+                    radiance += env.direct(
+                        geometry,
+                        &shading,
+                        dist,
+                        cx.stats,
+                        continuation,
+                        &mut env_samples,
+                    );
                 }
                 if !view.area.is_empty() {
-                    let shading = Shading {
-                        at: &lit,
-                        normal: n,
-                        geometric: g,
-                        eye: d,
-                        material: &material,
-                        primitive: hit.primitive,
-                        time: ray.time,
-                        depth,
-                    };
                     radiance += light::direct(
                         &view.area,
                         settings.direct,
@@ -201,49 +267,59 @@ impl Whitted {
                         &shading,
                         dist,
                         cx.stats,
+                        continuation.map(|p| (p, &mut mis)),
                     );
                 }
             }
         }
 
-        // Reflection and refraction shares.
-        let mut kr = material.mirror;
-        let mut kt = material.transmission;
-        let mut refracted = None;
-        if kt != Vec3::ZERO {
-            let (eta_i, eta_t) = if front {
-                (1.0, material.ior)
-            } else {
-                (material.ior, 1.0)
+        let (kr, kt, mirror, refracted) =
+            shares.unwrap_or_else(|| self.shares(&material, d, n, g, front, smooth));
+        // The path tracer: one lobe on, or the end of the path.
+        if let (Some(roulette), Some(dist)) = (roulette, cx.dist.as_deref_mut()) {
+            walk.sum += walk.throughput * radiance;
+            let Some(choice) = choice else {
+                cx.stats.stops.absorbed += 1;
+                cx.stats.path_ended(depth);
+                return Step::Done(walk.sum);
             };
-            // About the shading normal, unless that sends the ray back to the viewer's side
-            // of the geometric surface: then about the geometric normal.
-            let eta = eta_i / eta_t;
-            let (n, bent) = match refract(d, n, eta) {
-                Some(t) if smooth && t.dot(g) >= 0.0 => (g, refract(d, g, eta)),
-                t => (n, t),
-            };
-            match bent {
-                None => {
-                    kr += kt;
-                    kt = Vec3::ZERO;
-                }
-                Some(dir) => {
-                    if self.fresnel {
-                        let f = fresnel_dielectric(-d.dot(n), eta_i, eta_t);
-                        kr += f * kt;
-                        kt *= 1.0 - f;
-                    }
-                    refracted = Some(dir);
-                }
+            if depth >= self.max_depth {
+                cx.stats.stops.max_depth += 1;
+                cx.stats.path_ended(depth);
+                return Step::Done(walk.sum);
             }
+            let v = Vertex {
+                at: &at,
+                lit: &lit,
+                n,
+                g,
+                d,
+                material: &material,
+                exclude: view.area.emitter_of(hit.primitive),
+                time: ray.time,
+                depth,
+                kr,
+                kt,
+                mirror,
+                refracted,
+                lobes,
+                mis,
+                env_samples,
+            };
+            return match bounce::next(&v, choice, roulette, walk, dist, cx.stats) {
+                Ok(next) => Step::Next(next),
+                Err(end) => {
+                    match end {
+                        End::Roulette => cx.stats.stops.roulette += 1,
+                        End::Absorbed => cx.stats.stops.absorbed += 1,
+                    }
+                    cx.stats.path_ended(depth);
+                    Step::Done(walk.sum)
+                }
+            };
         }
-        // The mirror direction about the shading normal, unless it goes below the geometric
-        // surface: then about the geometric normal.
-        let mirror = match reflect(d, n) {
-            r if smooth && r.dot(g) <= 0.0 => reflect(d, g),
-            r => r,
-        };
+
+        // Whitted and distributed: the reflection and refraction rays.
         for (k, dir, kind) in [
             (kr, Some(mirror), RayKind::Reflection),
             (kt, refracted, RayKind::Refraction),
@@ -297,7 +373,7 @@ impl Whitted {
                 _ => cx.stats.rays.refraction += 1,
             }
             let next = at.spawn(dir).with_time(ray.time);
-            radiance += k * self.trace(view, &next, depth + 1, w, kind, node, cx);
+            radiance += k * self.trace::<PATH>(view, &next, depth + 1, w, kind, node, cx);
         }
         let object = cx
             .tree
@@ -312,7 +388,91 @@ impl Whitted {
             weight,
             Stop::Hit,
         );
-        radiance
+        Step::Done(radiance)
+    }
+
+    /// The ambient term at a hit: the per-point [`Ambient`](crate::Ambient) or the scene's
+    /// constant, and for Whitted the environment's unoccluded irradiance E(n)/π (the
+    /// distributed tracer samples the environment instead), times ρ.
+    #[inline(always)]
+    fn ambient(
+        &self,
+        view: &View<'_>,
+        material: &strahl_scene::Material,
+        point: Vec3,
+        n: Vec3,
+        primitive: u32,
+        cx: &Trace<'_>,
+    ) -> Vec3 {
+        let ambient = match view.ambient {
+            Some(a) if material.diffuse != Vec3::ZERO => a.ambient(point, n, primitive),
+            Some(_) => Vec3::ZERO,
+            None => view.scene.ambient(),
+        };
+        // Whitted's approximation of the environment: its unoccluded irradiance E(n)/π as an
+        // ambient term (the distributed tracer samples it instead).
+        let ambient = match view.environment {
+            Some(e) if cx.dist.is_none() && material.diffuse != Vec3::ZERO => {
+                ambient + e.irradiance(n) / std::f32::consts::PI
+            }
+            _ => ambient,
+        };
+        ambient * material.diffuse
+    }
+
+    /// The reflection and refraction shares (k_r, k_t), the mirror direction and the
+    /// refracted one (`None` for total internal reflection or without transmission), for the
+    /// unit eye direction `d` at a point of shading normal `n` and geometric normal `g`
+    /// (both toward the viewer).
+    #[allow(clippy::too_many_arguments)]
+    #[inline(always)]
+    fn shares(
+        &self,
+        material: &strahl_scene::Material,
+        d: Vec3,
+        n: Vec3,
+        g: Vec3,
+        front: bool,
+        smooth: bool,
+    ) -> (Vec3, Vec3, Vec3, Option<Vec3>) {
+        let mut kr = material.mirror;
+        let mut kt = material.transmission;
+        let mut refracted = None;
+        if kt != Vec3::ZERO {
+            let (eta_i, eta_t) = if front {
+                (1.0, material.ior)
+            } else {
+                (material.ior, 1.0)
+            };
+            // About the shading normal, unless that sends the ray back to the viewer's side
+            // of the geometric surface: then about the geometric normal.
+            let eta = eta_i / eta_t;
+            let (n, bent) = match refract(d, n, eta) {
+                Some(t) if smooth && t.dot(g) >= 0.0 => (g, refract(d, g, eta)),
+                t => (n, t),
+            };
+            match bent {
+                None => {
+                    kr += kt;
+                    kt = Vec3::ZERO;
+                }
+                Some(dir) => {
+                    if self.fresnel {
+                        let f = fresnel_dielectric(-d.dot(n), eta_i, eta_t);
+                        kr += f * kt;
+                        kt *= 1.0 - f;
+                    }
+                    refracted = Some(dir);
+                }
+            }
+        }
+        // The mirror direction about the shading normal, unless it goes below the geometric
+        // surface: then about the geometric normal.
+        let mirror = match reflect(d, n) {
+            r if smooth && r.dot(g) <= 0.0 => reflect(d, g),
+            r => r,
+        };
+        (kr, kt, mirror, refracted)
     }
 
     #[allow(clippy::too_many_arguments)]

@@ -259,7 +259,11 @@ impl Whitted {
             tree,
             dist: dist.as_mut(),
         };
-        self.trace(view, &ray, 0, Vec3::ONE, RayKind::Primary, None, &mut cx)
+        if view.dist.is_some_and(|d| d.path.is_some()) {
+            self.trace::<true>(view, &ray, 0, Vec3::ONE, RayKind::Primary, None, &mut cx)
+        } else {
+            self.trace::<false>(view, &ray, 0, Vec3::ONE, RayKind::Primary, None, &mut cx)
+        }
     }
 
     /// Adaptive supersampling of the pixel with top-left corner `p`.

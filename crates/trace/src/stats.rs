@@ -1,4 +1,5 @@
-//! What a render did: rays by kind, why ray-tree branches stopped, and how long it took.
+//! What a render did: rays by kind, why ray-tree branches and paths stopped, how long paths
+//! were, and how long it took.
 
 use std::ops::AddAssign;
 
@@ -15,6 +16,9 @@ pub struct RayCounts {
     pub reflection: u64,
     /// Ideal (or glossy) refraction rays.
     pub refraction: u64,
+    /// The path tracer's bounces sampled from the local model's BRDF (its diffuse and Phong
+    /// lobes): the rays that carry indirect light from diffuse and glossy surfaces.
+    pub indirect: u64,
 }
 
 /// Why branches of the ray tree ended.
@@ -27,6 +31,11 @@ pub struct StopCounts {
     /// A reflection or refraction ray was not traced: its weight (the product of the
     /// coefficients along its path) was below the minimum weight (adaptive depth control).
     pub min_weight: u64,
+    /// The path tracer: a path ended by Russian roulette.
+    pub roulette: u64,
+    /// The path tracer: a path ended where nothing scatters it on: a surface that neither
+    /// reflects nor transmits, or a direction sampled below the surface or on the wrong side.
+    pub absorbed: u64,
 }
 
 /// How the points on area lights were drawn (see
@@ -77,13 +86,19 @@ pub struct SampleCounts {
     /// Directions drawn from the BRDF for direct light (multiple importance sampling, or
     /// BRDF sampling alone).
     pub brdf: u64,
-    /// Light or BRDF samples that contributed with a multiple importance sampling weight
-    /// strictly between 0 and 1.
+    /// Light or BRDF samples (and the path tracer's continuations that found an emitter or
+    /// the environment) that contributed with a multiple importance sampling weight strictly
+    /// between 0 and 1.
     pub mis_weighted: u64,
     /// Samples dropped because their value was not finite (a guard; 0 in every test).
     pub dropped: u64,
     /// Directions in glossy lobes.
     pub gloss: u64,
+    /// The path tracer: the vertices whose path continued, one scattering lobe chosen at
+    /// each (the local model's BRDF, the mirror or the transmission).
+    pub continuation: u64,
+    /// The path tracer: the numbers drawn for Russian roulette.
+    pub roulette: u64,
 }
 
 impl AddAssign for SampleCounts {
@@ -97,8 +112,13 @@ impl AddAssign for SampleCounts {
         self.mis_weighted += o.mis_weighted;
         self.dropped += o.dropped;
         self.gloss += o.gloss;
+        self.continuation += o.continuation;
+        self.roulette += o.roulette;
     }
 }
+
+/// The number of bins of [`RenderStats::path_lengths`].
+pub const PATH_LENGTH_BINS: usize = 32;
 
 /// Statistics of one render; per-thread counters merged with `+=`.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -111,6 +131,10 @@ pub struct RenderStats {
     pub samples: u64,
     /// Random samples of the distributed dimensions.
     pub drawn: SampleCounts,
+    /// The path tracer: paths by their bounces, bin k holding the paths that traced k rays
+    /// after the eye ray (the last bin: [`PATH_LENGTH_BINS`] − 1 or more); all zero for the
+    /// other tracers.
+    pub path_lengths: [u64; PATH_LENGTH_BINS],
     /// Wall-clock seconds of the render.
     pub wall_seconds: f64,
     /// Set when the scene has no light the tracer can use ([`Scene::unlit`]): the image is
@@ -126,11 +150,17 @@ impl AddAssign for RenderStats {
         self.rays.shadow += o.rays.shadow;
         self.rays.reflection += o.rays.reflection;
         self.rays.refraction += o.rays.refraction;
+        self.rays.indirect += o.rays.indirect;
         self.stops.no_hit += o.stops.no_hit;
         self.stops.max_depth += o.stops.max_depth;
         self.stops.min_weight += o.stops.min_weight;
+        self.stops.roulette += o.stops.roulette;
+        self.stops.absorbed += o.stops.absorbed;
         self.samples += o.samples;
         self.drawn += o.drawn;
+        for (a, b) in self.path_lengths.iter_mut().zip(o.path_lengths) {
+            *a += b;
+        }
         self.wall_seconds += o.wall_seconds;
         self.unlit = self.unlit.or(o.unlit);
     }
@@ -140,31 +170,69 @@ impl RenderStats {
     /// All rays traced.
     #[must_use]
     pub fn total_rays(&self) -> u64 {
-        self.rays.primary + self.rays.shadow + self.rays.reflection + self.rays.refraction
+        self.rays.primary
+            + self.rays.shadow
+            + self.rays.reflection
+            + self.rays.refraction
+            + self.rays.indirect
+    }
+
+    /// The paths traced by the path tracer (the sum of [`RenderStats::path_lengths`]).
+    #[must_use]
+    pub fn paths(&self) -> u64 {
+        self.path_lengths.iter().sum()
+    }
+
+    /// The mean number of bounces of the path tracer's paths (the last bin counted at its
+    /// lower bound); 0 without paths.
+    #[must_use]
+    pub fn mean_path_length(&self) -> f64 {
+        let n = self.paths();
+        if n == 0 {
+            return 0.0;
+        }
+        let sum: f64 = self
+            .path_lengths
+            .iter()
+            .enumerate()
+            .map(|(k, &c)| k as f64 * c as f64)
+            .sum();
+        sum / n as f64
+    }
+
+    /// Counts a path that ended after `bounces` rays past the eye ray.
+    pub(crate) fn path_ended(&mut self, bounces: u32) {
+        let bin = (bounces as usize).min(PATH_LENGTH_BINS - 1);
+        self.path_lengths[bin] += 1;
     }
 
     /// The statistics as a JSON object: `wall_seconds`, `pixel_samples`, `rays` {`primary`,
-    /// `shadow`, `reflection`, `refraction`, `total`}, `stops` {`no_hit`, `max_depth`,
-    /// `min_weight`} and `samples` {`lens`, `time`, `light`, `no_light`, `light_methods`
-    /// {`spherical_triangle`, `spherical_rectangle`, `sphere_cone`, `area`, `bilinear_area`, `cosine`},
-    /// `brdf`, `mis_weighted`, `dropped`, `gloss`}, and `unlit` (`null`, `"no_light"` or
+    /// `shadow`, `reflection`, `refraction`, `indirect`, `total`}, `stops` {`no_hit`,
+    /// `max_depth`, `min_weight`, `roulette`, `absorbed`}, `samples` {`lens`, `time`, `light`,
+    /// `no_light`, `light_methods` {`spherical_triangle`, `spherical_rectangle`,
+    /// `sphere_cone`, `area`, `bilinear_area`, `cosine`}, `brdf`, `mis_weighted`, `dropped`,
+    /// `gloss`, `continuation`, `roulette`}, `paths` {`count`, `mean_length`, `lengths` (the
+    /// histogram [`RenderStats::path_lengths`])}, and `unlit` (`null`, `"no_light"` or
     /// `"point_lights_only"`).
     #[must_use]
     pub fn to_json(&self) -> String {
         let d = &self.drawn;
         let m = &d.light_methods;
         format!(
-            "{{\"wall_seconds\": {}, \"pixel_samples\": {}, \"rays\": {{\"primary\": {}, \"shadow\": {}, \"reflection\": {}, \"refraction\": {}, \"total\": {}}}, \"stops\": {{\"no_hit\": {}, \"max_depth\": {}, \"min_weight\": {}}}, \"samples\": {{\"lens\": {}, \"time\": {}, \"light\": {}, \"no_light\": {}, \"light_methods\": {{\"spherical_triangle\": {}, \"spherical_rectangle\": {}, \"sphere_cone\": {}, \"area\": {}, \"bilinear_area\": {}, \"cosine\": {}}}, \"brdf\": {}, \"mis_weighted\": {}, \"dropped\": {}, \"gloss\": {}}}, \"unlit\": {}}}",
+            "{{\"wall_seconds\": {}, \"pixel_samples\": {}, \"rays\": {{\"primary\": {}, \"shadow\": {}, \"reflection\": {}, \"refraction\": {}, \"indirect\": {}, \"total\": {}}}, \"stops\": {{\"no_hit\": {}, \"max_depth\": {}, \"min_weight\": {}, \"roulette\": {}, \"absorbed\": {}}}, \"samples\": {{\"lens\": {}, \"time\": {}, \"light\": {}, \"no_light\": {}, \"light_methods\": {{\"spherical_triangle\": {}, \"spherical_rectangle\": {}, \"sphere_cone\": {}, \"area\": {}, \"bilinear_area\": {}, \"cosine\": {}}}, \"brdf\": {}, \"mis_weighted\": {}, \"dropped\": {}, \"gloss\": {}, \"continuation\": {}, \"roulette\": {}}}, \"paths\": {{\"count\": {}, \"mean_length\": {}, \"lengths\": [{}]}}, \"unlit\": {}}}",
             self.wall_seconds,
             self.samples,
             self.rays.primary,
             self.rays.shadow,
             self.rays.reflection,
             self.rays.refraction,
+            self.rays.indirect,
             self.total_rays(),
             self.stops.no_hit,
             self.stops.max_depth,
             self.stops.min_weight,
+            self.stops.roulette,
+            self.stops.absorbed,
             d.lens,
             d.time,
             d.light,
@@ -179,6 +247,11 @@ impl RenderStats {
             d.mis_weighted,
             d.dropped,
             d.gloss,
+            d.continuation,
+            d.roulette,
+            self.paths(),
+            self.mean_path_length(),
+            self.path_lengths.map(|c| c.to_string()).join(", "),
             self.unlit
                 .map_or_else(|| "null".to_owned(), |u| format!("\"{}\"", u.name()))
         )

@@ -6,6 +6,7 @@ use strahl_geometry::{Hit, Intersect, Primitive, Ray, SurfacePoint};
 use strahl_scene::{CameraRays, Environment, Filter, Material, PointSource, Scene, Shape};
 
 use crate::light::{DirectLight, EnvLight, Lights};
+use crate::path::Roulette;
 
 /// What the distributed tracer adds to a render.
 #[derive(Clone, Copy, Debug)]
@@ -17,6 +18,8 @@ pub(crate) struct DistSettings {
     /// The padded Sobol' sampler's points per pixel, if it draws every dimension.
     pub(crate) sobol: Option<u32>,
     pub(crate) direct: DirectLight,
+    /// The path tracer's Russian roulette; `None` for the distributed tracer.
+    pub(crate) path: Option<Roulette>,
 }
 
 /// The scene as seen by a render.

@@ -1,5 +1,5 @@
-//! Renders split into parts: for Whitted (fixed and adaptive supersampling) and the
-//! distributed tracer, the films of N parts (N = 1, 2, 3, 7, 16; split by samples and by
+//! Renders split into parts: for Whitted (fixed and adaptive supersampling), the
+//! distributed tracer and the path tracer, the films of N parts (N = 1, 2, 3, 7, 16; split by samples and by
 //! tiles) added in reverse order equal the film of the whole render bit for bit, and each
 //! part renders only its share.
 
@@ -8,7 +8,7 @@ mod common;
 use common::geometry;
 use strahl_sampling::Pattern;
 use strahl_scene::{Film, Part, Scene, Split};
-use strahl_trace::{Adaptive, Distributed, Whitted};
+use strahl_trace::{Adaptive, Distributed, PathTracer, Whitted};
 
 fn cornell(size: u32) -> Scene {
     let scene = strahl_scene::presets::cornell_box();
@@ -47,6 +47,10 @@ fn parts_add_up_to_the_whole_render_bit_for_bit() {
         },
         ..Distributed::default()
     };
+    let path = PathTracer {
+        base: distributed,
+        ..PathTracer::default()
+    };
     type Renderer<'a> = Box<dyn Fn(Part) -> Film + 'a>;
     let renderers: Vec<(&str, Renderer<'_>)> = vec![
         (
@@ -75,6 +79,14 @@ fn parts_add_up_to_the_whole_render_bit_for_bit() {
                 let mut d = distributed;
                 d.base.part = part;
                 d.render(&scene, &geo).film
+            }),
+        ),
+        (
+            "path",
+            Box::new(|part| {
+                let mut p = path;
+                p.base.base.part = part;
+                p.render(&scene, &geo).film
             }),
         ),
     ];

@@ -7,7 +7,9 @@ use strahl_scene::Material;
 
 use super::brdf::Lobes;
 use super::emitter::{Prepared, Receiver};
-use super::{DirectLight, LightSelection, Lights, Selector, SolidAngles, Strategy, positive};
+use super::{
+    DirectLight, LightSelection, Lights, Selector, SolidAngles, Strategy, Weights, positive,
+};
 use crate::optics::reflect;
 use crate::sampler::Dist;
 use crate::stats::RenderStats;
@@ -28,6 +30,10 @@ pub(crate) struct Shading<'a> {
     pub(crate) primitive: u32,
     pub(crate) time: f32,
     pub(crate) depth: u32,
+    /// The lobes of the material's local model at the point (`Lobes::new`), if computed
+    /// already (the path tracer's, for the estimators and its continuation); `None`: the
+    /// estimators compute them.
+    pub(crate) lobes: Option<Lobes>,
 }
 
 /// BRDF samples join light samples for an emitter of solid angle Ω at a Phong lobe of
@@ -62,8 +68,14 @@ struct Estimator<'a> {
     lobes: Lobes,
     exclude: Option<u32>,
     selector: Selector<'a>,
-    /// Light and BRDF samples per shading point.
+    /// Light samples per shading point.
     n_light: u32,
+    /// The factor of the BRDF density in the weights: B, the BRDF samples per shading point,
+    /// or for the path tracer the probability P that its continuation samples the local
+    /// model's lobes (its one sample then has density P p_B); 0 where BRDF samples take no
+    /// part.
+    brdf_scale: f32,
+    /// BRDF samples drawn here (B; 0 for the path tracer, whose continuation is the sample).
     n_brdf: u32,
     /// The lights cover half the receiver's cosine-weighted hemisphere or more.
     covered: bool,
@@ -82,17 +94,24 @@ impl Estimator<'_> {
     /// `j` alone (weight 1) and BRDF samples that find it are dropped (weight 0): a
     /// deterministic choice per point and emitter, so the weights still add up to 1.
     fn brdf_for(&mut self, j: u32) -> bool {
-        if self.n_brdf == 0 {
-            return false;
+        brdf_for(
+            self.lights,
+            &self.rx,
+            (self.n_light, self.brdf_scale, self.covered),
+            self.s.material.shininess,
+            &mut self.angles,
+            j,
+        )
+    }
+
+    /// What the estimator's weights depend on beyond the point.
+    fn mis(&self) -> Mis {
+        Mis {
+            n_light: self.n_light,
+            brdf_scale: self.brdf_scale,
+            covered: self.covered,
+            root: self.selector.root(),
         }
-        if self.n_light == 0 || self.covered {
-            return true;
-        }
-        let omega = match self.angles.get(self.lights, &self.rx).get(j as usize) {
-            Some(&o) => o,
-            None => self.lights.emitters[j as usize].solid_angle(&self.rx),
-        };
-        self.s.material.shininess * omega >= BRDF_PAYS
     }
 
     /// Emitter `j` prepared for the receiver, from the cache when it was the last one.
@@ -129,7 +148,7 @@ impl Estimator<'_> {
         let p_light = pmf * ls.pdf;
         let w = if self.brdf_for(j) {
             let p_brdf = self.lobes.pdf(ls.direction);
-            power_heuristic(self.n_light as f32 * p_light, self.n_brdf as f32 * p_brdf)
+            power_heuristic(self.n_light as f32 * p_light, self.brdf_scale * p_brdf)
         } else {
             1.0
         };
@@ -179,7 +198,7 @@ impl Estimator<'_> {
             0.0
         };
         let e = &self.lights.emitters[j as usize];
-        let w = power_heuristic(self.n_brdf as f32 * p_brdf, self.n_light as f32 * p_light);
+        let w = power_heuristic(self.brdf_scale * p_brdf, self.n_light as f32 * p_light);
         if w == 0.0 {
             return Vec3::ZERO;
         }
@@ -216,7 +235,52 @@ impl Estimator<'_> {
     }
 }
 
+/// What the weights of one shading point's estimator depend on beyond the point: the path
+/// tracer keeps it to weight the emitter its continuation finds.
+#[derive(Clone, Copy, Debug, Default)]
+pub(crate) struct Mis {
+    /// Light samples per shading point (K).
+    pub(crate) n_light: u32,
+    /// The factor of the BRDF density in the weights (see `Estimator::brdf_scale`).
+    pub(crate) brdf_scale: f32,
+    /// The lights cover half the receiver's cosine-weighted hemisphere or more.
+    pub(crate) covered: bool,
+    /// The light tree's choice at the point, when the tree is one leaf: its weights.
+    pub(crate) root: Option<Weights>,
+}
+
+/// Whether BRDF samples take part for emitter `j` at the receiver `rx` (see
+/// `Estimator::brdf_for`), with (K, the BRDF density's factor, covered) of the point: a
+/// function of the point alone, so the path tracer's next vertex decides it as the estimator
+/// did.
+fn brdf_for(
+    lights: &Lights,
+    rx: &Receiver,
+    (n_light, brdf_scale, covered): (u32, f32, bool),
+    shininess: f32,
+    angles: &mut SolidAngles,
+    j: u32,
+) -> bool {
+    if !positive(brdf_scale) {
+        return false;
+    }
+    if n_light == 0 || covered {
+        return true;
+    }
+    let omega = match angles.get(lights, rx).get(j as usize) {
+        Some(&o) => o,
+        None => lights.emitters[j as usize].solid_angle(rx),
+    };
+    shininess * omega >= BRDF_PAYS
+}
+
 /// The direct light of the area lights at the shading point `s` toward the viewer.
+///
+/// `continuation` is `None` for the distributed tracer (the estimator draws its own BRDF
+/// samples where they pay); for the path tracer, `Some((P, weights))`: its continuation
+/// samples the local model's lobes with probability P, and is the one BRDF sample of density
+/// P p_B that the light samples are weighted against (none is drawn here); what the weights
+/// depend on goes to `weights`.
 pub(crate) fn direct(
     lights: &Lights,
     config: DirectLight,
@@ -224,8 +288,9 @@ pub(crate) fn direct(
     s: &Shading<'_>,
     dist: &mut Dist,
     stats: &mut RenderStats,
+    continuation: Option<(f32, &mut Mis)>,
 ) -> Vec3 {
-    let Some(lobes) = Lobes::new(s.material, s.normal, s.eye) else {
+    let Some(lobes) = s.lobes.or_else(|| Lobes::new(s.material, s.normal, s.eye)) else {
         return Vec3::ZERO;
     };
     let k = dist.light_samples;
@@ -256,6 +321,12 @@ pub(crate) fn direct(
         Strategy::Brdf => (0, k),
         Strategy::Mis => (k, if covered || pays { k } else { 0 }),
     };
+    // The path tracer's continuation takes the BRDF samples' place.
+    let (brdf_scale, n_brdf) = match &continuation {
+        None => (n_brdf as f32, n_brdf),
+        Some((p, _)) if n_brdf > 0 => (*p, 0),
+        Some(_) => (0.0, 0),
+    };
     let mut est = Estimator {
         lights,
         config,
@@ -266,6 +337,7 @@ pub(crate) fn direct(
         exclude,
         selector,
         n_light,
+        brdf_scale,
         n_brdf,
         covered,
         angles,
@@ -306,5 +378,52 @@ pub(crate) fn direct(
     if n_brdf > 0 {
         dist.next_slot(s.depth);
     }
+    if let Some((_, weights)) = continuation {
+        *weights = est.mis();
+    }
     sum
+}
+
+/// A path tracer's bounce from the local model's lobes: the receiver it left and the weights
+/// of the direct light there, and the continuation's density.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Bounce {
+    pub(crate) rx: Receiver,
+    /// The emitter the point lies on.
+    pub(crate) exclude: Option<u32>,
+    pub(crate) mis: Mis,
+    pub(crate) shininess: f32,
+    /// P p_B(ω) of the direction taken.
+    pub(crate) density: f32,
+    /// The environment's light samples at the point (0: none, the continuation carries it
+    /// alone).
+    pub(crate) env_samples: u32,
+}
+
+/// The multiple importance sampling weight of the emission of emitter `j`, found at `y`
+/// along the unit direction `w` by the continuation of a path from `from`: the power
+/// heuristic of the continuation's density against the K light samples' there (0 where the
+/// light samples carry emitter `j` alone, 1 where there are none).
+pub(crate) fn continuation_weight(
+    lights: &Lights,
+    config: DirectLight,
+    from: &Bounce,
+    j: u32,
+    w: Vec3,
+    y: Vec3,
+) -> f32 {
+    let mut angles = SolidAngles::default();
+    let m = from.mis;
+    let share = (m.n_light, m.brdf_scale, m.covered);
+    if !brdf_for(lights, &from.rx, share, from.shininess, &mut angles, j) {
+        return 0.0;
+    }
+    if from.mis.n_light == 0 {
+        return 1.0;
+    }
+    let selector = lights.selector_with(config.selection, from.rx, from.exclude, from.mis.root);
+    let e = &lights.emitters[j as usize];
+    let prep = e.prepare(&from.rx, config.sampling);
+    let p_light = selector.pmf(j) * e.pdf_prepared(&from.rx, &prep, w, y);
+    power_heuristic(from.density, from.mis.n_light as f32 * p_light)
 }

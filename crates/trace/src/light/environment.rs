@@ -144,19 +144,34 @@ impl EnvLight {
 
     /// The environment's direct light at `s`: K light samples and K BRDF samples weighted by
     /// the power heuristic (for an image), or K BRDF samples alone (uniform: the BRDF's
-    /// density is then the integrand's shape, up to the specular lobe).
+    /// density is then the integrand's shape, up to the specular lobe). With the path
+    /// tracer's `continuation` (`Some(P)`, see [`super::direct`]) no BRDF sample is drawn: the
+    /// light samples of an image are weighted against the continuation's density P p_B, and a
+    /// uniform environment is left to the continuation alone. The light samples taken (K for
+    /// an image, else 0) go to `samples`.
     pub(crate) fn direct(
         &self,
         geometry: &dyn Intersect,
         s: &Shading<'_>,
         dist: &mut Dist,
         stats: &mut RenderStats,
+        continuation: Option<f32>,
+        samples: &mut u32,
     ) -> Vec3 {
-        let Some(lobes) = Lobes::new(s.material, s.normal, s.eye) else {
+        let Some(lobes) = s.lobes.or_else(|| Lobes::new(s.material, s.normal, s.eye)) else {
             return Vec3::ZERO;
         };
         let k = dist.light_samples;
         let n_light = if self.size.is_some() { k } else { 0 };
+        // The BRDF samples: drawn (B = K), or the continuation's one of density P p_B.
+        let (n_brdf, brdf_scale) = match continuation {
+            None => (k, k as f32),
+            Some(p) => (0, p),
+        };
+        *samples = n_light;
+        if n_light == 0 && n_brdf == 0 {
+            return Vec3::ZERO;
+        }
         let m = s.material;
         let brdf = |l: Vec3| m.diffuse_brdf() + m.phong_brdf(reflect(s.eye, s.normal).dot(l));
         let mut sum = Vec3::ZERO;
@@ -182,13 +197,13 @@ impl EnvLight {
             let Some(dir) = self.sample(u) else { continue };
             let p_light = self.pdf(dir);
             let p_brdf = lobes.pdf(dir);
-            let w = power_heuristic(k as f32 * p_light, k as f32 * p_brdf);
+            let w = power_heuristic(k as f32 * p_light, brdf_scale * p_brdf);
             add(dir, w / (k as f32 * p_light), stats);
         }
         if n_light > 0 {
             dist.next_slot(s.depth);
         }
-        for i in 0..k {
+        for i in 0..n_brdf {
             let (choice, u) = dist.brdf(i, s.depth, lobes.chooses());
             stats.drawn.brdf += 1;
             let dir = lobes.sample(choice, u);
@@ -200,7 +215,19 @@ impl EnvLight {
             };
             add(dir, w / (k as f32 * p_brdf), stats);
         }
-        dist.next_slot(s.depth);
+        if n_brdf > 0 {
+            dist.next_slot(s.depth);
+        }
         sum
+    }
+
+    /// The multiple importance sampling weight of the environment's radiance along the unit
+    /// direction `d` for a path tracer's continuation of density `density` from a point that
+    /// took `samples` light samples of it (1 without any).
+    pub(crate) fn escape_weight(&self, d: Vec3, density: f32, samples: u32) -> f32 {
+        if samples == 0 {
+            return 1.0;
+        }
+        power_heuristic(density, samples as f32 * self.pdf(d))
     }
 }

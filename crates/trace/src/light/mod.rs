@@ -10,8 +10,9 @@ mod lambert;
 mod settings;
 mod tree;
 
-pub(crate) use direct::{Shading, direct};
-pub(crate) use emitter::{Emitter, Receiver, Shape};
+pub(crate) use brdf::Lobes;
+pub(crate) use direct::{Bounce, Mis, Shading, continuation_weight, direct};
+pub(crate) use emitter::{Emitter, Receiver, Shape, mean};
 pub(crate) use environment::EnvLight;
 pub use settings::{DirectLight, EmitterSampling, LightSelection, Strategy};
 
@@ -19,7 +20,8 @@ use glam::Vec3;
 use strahl_geometry::{Ray, Triangle};
 use strahl_scene::{Scene, Shape as SceneShape};
 
-use tree::{LightTree, Weights};
+use tree::LightTree;
+pub(crate) use tree::Weights;
 
 /// Whether `x` is positive (false for NaN).
 pub(crate) fn positive(x: f32) -> bool {
@@ -166,6 +168,18 @@ impl Lights {
             }
             _ => None,
         };
+        self.selector_with(selection, rx, exclude, root)
+    }
+
+    /// [`Lights::selector`] again at the same receiver, with the root leaf's weights it
+    /// computed there ([`Selector::root`]).
+    pub(crate) fn selector_with(
+        &self,
+        selection: LightSelection,
+        rx: Receiver,
+        exclude: Option<u32>,
+        root: Option<Weights>,
+    ) -> Selector<'_> {
         Selector {
             lights: self,
             selection,
@@ -290,6 +304,11 @@ pub(crate) struct Selector<'a> {
 }
 
 impl Selector<'_> {
+    /// The root leaf's weights at the receiver, if the light tree is one leaf.
+    pub(crate) fn root(&self) -> Option<Weights> {
+        self.root
+    }
+
     /// The share of the total power of the emitter the receiver lies on (0 if none).
     fn excluded_power(&self) -> f32 {
         self.exclude.map_or(0.0, |j| self.lights.power_share(j))

@@ -299,8 +299,9 @@ fn estimate(
             primitive: u32::MAX,
             time: 0.0,
             depth: 1,
+            lobes: super::Lobes::new(&material, n, -n),
         };
-        let v = direct(&lights, config, &geometry, &s, &mut dist, &mut stats);
+        let v = direct(&lights, config, &geometry, &s, &mut dist, &mut stats, None);
         assert!(v.is_finite() && v.min_element() >= 0.0, "{v}");
         values.push(f64::from(v.x));
     }
