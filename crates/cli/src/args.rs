@@ -15,8 +15,8 @@ pub(crate) const MAX_ADAPTIVE_DEPTH: u32 = 8;
 /// The most `--light-samples` (shadow rays per shading point and area light).
 pub(crate) const MAX_LIGHT_SAMPLES: u32 = 1 << 12;
 
-/// strahl: classic global illumination (Whitted and distributed ray tracing) from the command
-/// line.
+/// strahl: classic global illumination (Whitted, distributed and path tracing, radiosity,
+/// rasterization) from the command line.
 #[derive(Debug, Parser)]
 #[command(name = "strahl", version, about, long_about = None)]
 pub(crate) struct Cli {
@@ -57,6 +57,9 @@ pub(crate) enum Pipeline {
     /// Radiosity for the indirect diffuse light, then distributed ray tracing for the view
     /// (direct light by shadow rays, mirrors and glass by rays).
     RadiosityTrace,
+    /// Path tracing: the distributed tracer's direct light at every bounce of one path per
+    /// sample, indirect light on every surface, paths ended by Russian roulette.
+    Path,
 }
 
 /// `--direct`.
@@ -124,12 +127,13 @@ impl Pipeline {
             Self::Phong => "phong",
             Self::Radiosity => "radiosity",
             Self::RadiosityTrace => "radiosity-trace",
+            Self::Path => "path",
         }
     }
 
     /// Whether this is a ray tracer (not the rasterizer).
     pub(crate) fn is_tracer(self) -> bool {
-        matches!(self, Self::Whitted | Self::Distributed)
+        matches!(self, Self::Whitted | Self::Distributed | Self::Path)
     }
 }
 
@@ -233,14 +237,14 @@ pub(crate) struct RenderArgs {
     /// Image height in pixels [default: the scene camera's].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..))]
     pub(crate) height: Option<u32>,
-    /// Samples per pixel (at most 65536) [default: 16 for distributed and radiosity-trace,
-    /// else 1].
+    /// Samples per pixel (at most 65536) [default: 16 for distributed, radiosity-trace and
+    /// path, else 1].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_SPP)))]
     pub(crate) spp: Option<u32>,
     /// Where the samples go in the pixel: grid, random, jitter, poisson or sobol (Owen-scrambled
     /// Sobol' points; the distributed tracer then draws every dimension from them) [default:
-    /// grid for 1 sample per pixel (the pixel centre), else sobol for distributed and
-    /// radiosity-trace, jitter for the others].
+    /// grid for 1 sample per pixel (the pixel centre), else sobol for distributed,
+    /// radiosity-trace and path, jitter for the others].
     #[arg(long)]
     pub(crate) pattern: Option<Pattern>,
     /// Adaptive supersampling (corners, subdivided where they differ) instead of --spp.
@@ -252,7 +256,8 @@ pub(crate) struct RenderArgs {
     /// The deepest subdivision, 0 to 8 [default: 3].
     #[arg(long, requires = "adaptive", value_parser = clap::value_parser!(u32).range(..=i64::from(MAX_ADAPTIVE_DEPTH)))]
     pub(crate) adaptive_depth: Option<u32>,
-    /// The deepest reflection or refraction ray, 0 (eye rays only) to 256 [default: 5].
+    /// The deepest reflection or refraction ray, 0 (eye rays only) to 256 [default: 5; for
+    /// path, no cap: Russian roulette ends paths, and D caps them at D bounces].
     #[arg(long, value_parser = clap::value_parser!(u32).range(..=i64::from(MAX_DEPTH)))]
     pub(crate) max_depth: Option<u32>,
     /// Adaptive depth control: skip reflection/refraction rays of smaller weight [default: 1/255].
@@ -261,8 +266,9 @@ pub(crate) struct RenderArgs {
     /// Split transmission by the Fresnel reflectance.
     #[arg(long)]
     pub(crate) fresnel: bool,
-    /// Distributed and radiosity-trace: light samples per shading point (each to one area
-    /// light; to every one with --light-selection all), 1 to 4096 [default: 2].
+    /// Distributed, radiosity-trace and path: light samples per shading point (each to one
+    /// area light; to every one with --light-selection all), 1 to 4096 [default: 2; 1 for
+    /// path].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=i64::from(MAX_LIGHT_SAMPLES)))]
     pub(crate) light_samples: Option<u32>,
     /// Distributed: the direct light of area lights by light samples, BRDF samples, or both
@@ -275,6 +281,13 @@ pub(crate) struct RenderArgs {
     /// Distributed: how a point on the chosen area light is drawn [default: projected].
     #[arg(long, value_enum)]
     pub(crate) emitter_sampling: Option<EmitterSamplingArg>,
+    /// Path: the bounces traced before Russian roulette plays [default: 5].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(..=i64::from(MAX_DEPTH)))]
+    pub(crate) rr_depth: Option<u32>,
+    /// Path: the throughput below which a path's survival probability falls (min(T / t,
+    /// 0.95)); 1 with --rr-depth 5 is Mitsuba's rule [default: 0.1].
+    #[arg(long, value_parser = positive)]
+    pub(crate) rr_threshold: Option<f32>,
     /// Distributed: the camera's thin-lens aperture radius in scene units, 0 a pinhole
     /// [default: the scene camera's].
     #[arg(long, value_parser = non_negative)]
@@ -376,19 +389,29 @@ pub(crate) struct RenderArgs {
 
 impl RenderArgs {
     /// `--spp`, or its default: the library's, 16 for the distributed tracer (alone or after
-    /// radiosity, `Distributed::default()`), else 1.
+    /// radiosity, `Distributed::default()`) and the path tracer (`PathTracer::default()`), else 1.
     pub(crate) fn spp(&self) -> u32 {
         self.spp.unwrap_or(match self.pipeline {
             Pipeline::Distributed | Pipeline::RadiosityTrace => {
                 strahl::trace::Distributed::default().base.samples_per_pixel
             }
+            Pipeline::Path => {
+                strahl::trace::PathTracer::default()
+                    .base
+                    .base
+                    .samples_per_pixel
+            }
             _ => 1,
         })
     }
 
-    /// `--max-depth`, or its default.
+    /// `--max-depth`, or its default: the library's (`Whitted::default()`, 5; for the path
+    /// tracer `PathTracer::default()`, no cap).
     pub(crate) fn max_depth(&self) -> u32 {
-        self.max_depth.unwrap_or(5)
+        self.max_depth.unwrap_or(match self.pipeline {
+            Pipeline::Path => strahl::trace::PathTracer::default().base.base.max_depth,
+            _ => strahl::trace::Whitted::default().max_depth,
+        })
     }
 
     /// The radiosity flags that were given, by name (only for `--pipeline radiosity`).
@@ -432,6 +455,8 @@ impl RenderArgs {
             ("--split", self.split.is_some()),
             ("--ray-tree", self.ray_tree.is_some()),
             ("--light-samples", self.light_samples.is_some()),
+            ("--rr-depth", self.rr_depth.is_some()),
+            ("--rr-threshold", self.rr_threshold.is_some()),
             ("--direct", self.direct.is_some()),
             ("--light-selection", self.light_selection.is_some()),
             ("--emitter-sampling", self.emitter_sampling.is_some()),

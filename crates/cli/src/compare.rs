@@ -12,11 +12,11 @@ use std::fmt::Write as _;
 use std::time::Instant;
 
 use strahl::combined::RadiosityTrace;
-use strahl::radiosity::{Meshing, Radiosity, display};
+use strahl::radiosity::{Hierarchical, Meshing, Radiosity, display};
 use strahl::raster::{Pipeline as Raster, Shading};
 use strahl::sampling::{Pattern, PixelPattern};
 use strahl::scene::{Comparison, Image, Scene};
-use strahl::trace::{Distributed, Whitted};
+use strahl::trace::{Distributed, PathTracer, Whitted};
 
 use crate::args::CompareArgs;
 use crate::{Failure, create_parent, load_scene, write_text};
@@ -30,6 +30,9 @@ enum Run {
     Distributed(u32),
     Radiosity(u32),
     RadiosityTrace(u32, u32),
+    /// Hierarchical radiosity (its defaults) + ray tracing at this many spp.
+    Hierarchical(u32),
+    Path(u32),
 }
 
 impl Run {
@@ -41,14 +44,19 @@ impl Run {
             Self::Distributed(_) => "distributed",
             Self::Radiosity(_) => "radiosity",
             Self::RadiosityTrace(..) => "radiosity-trace",
+            Self::Hierarchical(_) => "hierarchical-trace",
+            Self::Path(_) => "path",
         }
     }
 
     fn setting(self) -> String {
         match self {
-            Self::Gouraud(s) | Self::Phong(s) | Self::Whitted(s) | Self::Distributed(s) => {
-                format!("{s} spp")
-            }
+            Self::Gouraud(s)
+            | Self::Phong(s)
+            | Self::Whitted(s)
+            | Self::Distributed(s)
+            | Self::Path(s) => format!("{s} spp"),
+            Self::Hierarchical(s) => format!("hierarchical radiosity, {s} spp"),
             Self::Radiosity(p) => format!("{p} patches"),
             Self::RadiosityTrace(p, s) => format!("{p} patches, {s} spp"),
         }
@@ -116,19 +124,45 @@ fn render(run: Run, scene: &Scene) -> Result<Image, Failure> {
             };
             display::render(&solved, scene, &pipeline)?.image
         }
-        Run::RadiosityTrace(patches, spp) => {
-            let radiosity = Radiosity {
-                meshing: Meshing::PatchCount(patches),
-                ..Radiosity::default()
+        Run::RadiosityTrace(..) | Run::Hierarchical(_) => {
+            let (radiosity, spp) = match run {
+                Run::RadiosityTrace(patches, spp) => (
+                    Radiosity {
+                        meshing: Meshing::PatchCount(patches),
+                        ..Radiosity::default()
+                    },
+                    spp,
+                ),
+                Run::Hierarchical(spp) => (
+                    Radiosity {
+                        hierarchical: Some(Hierarchical::default()),
+                        ..Radiosity::default()
+                    },
+                    spp,
+                ),
+                _ => unreachable!("radiosity + ray tracing runs only"),
             };
-            RadiosityTrace {
-                radiosity,
-                tracer: tracer(spp),
-            }
-            .render(scene)?
-            .render
-            .film
-            .to_image()
+            let tracer = match run {
+                // Its defaults: the Sobol' sampler.
+                Run::Hierarchical(_) => Distributed {
+                    base: Whitted {
+                        samples_per_pixel: spp,
+                        ..Distributed::default().base
+                    },
+                    ..Distributed::default()
+                },
+                _ => tracer(spp),
+            };
+            RadiosityTrace { radiosity, tracer }
+                .render(scene)?
+                .render
+                .film
+                .to_image()
+        }
+        Run::Path(spp) => {
+            let mut p = PathTracer::default();
+            p.base.base.samples_per_pixel = spp;
+            p.render(scene, &strahl::geometry_of(scene)).film.to_image()
         }
     })
 }
@@ -188,7 +222,7 @@ fn svg(rows: &[(Run, f64, f64)]) -> String {
         );
     }
     let colours = [
-        "#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02",
+        "#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#222222",
     ];
     let mut names: Vec<&str> = rows.iter().map(|r| r.0.pipeline()).collect();
     names.dedup();
@@ -263,6 +297,7 @@ pub(crate) fn run(a: &CompareArgs) -> Result<(), Failure> {
             Run::Distributed(2),
             Run::Radiosity(100),
             Run::RadiosityTrace(100, 2),
+            Run::Path(2),
         ]
     } else {
         let mut v = Vec::new();
@@ -283,6 +318,12 @@ pub(crate) fn run(a: &CompareArgs) -> Result<(), Failure> {
         }
         for (p, s) in [(500, 16), (1000, 16), (2000, 64), (4000, 64), (8000, 256)] {
             v.push(Run::RadiosityTrace(p, s));
+        }
+        for s in [16, 64, 256] {
+            v.push(Run::Hierarchical(s));
+        }
+        for s in [4, 16, 64, 256, 1024] {
+            v.push(Run::Path(s));
         }
         v
     };

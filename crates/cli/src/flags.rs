@@ -4,24 +4,28 @@ use crate::args::{Pipeline, RenderArgs};
 
 /// The pipelines that take each render flag that is not for every pipeline.
 const FLAG_PIPELINES: &[(&str, &[Pipeline])] = {
-    use Pipeline::{Distributed as D, Radiosity as R, RadiosityTrace as RT, Whitted as W};
+    use Pipeline::{
+        Distributed as D, Path as P, Radiosity as R, RadiosityTrace as RT, Whitted as W,
+    };
     &[
         ("--adaptive", &[W, D]),
         ("--adaptive-threshold", &[W, D]),
         ("--adaptive-depth", &[W, D]),
-        ("--ray-tree", &[W, D]),
-        ("--part", &[W, D, RT]),
-        ("--split", &[W, D, RT]),
-        ("--max-depth", &[W, D, RT]),
+        ("--ray-tree", &[W, D, P]),
+        ("--part", &[W, D, RT, P]),
+        ("--split", &[W, D, RT, P]),
+        ("--max-depth", &[W, D, RT, P]),
         ("--min-weight", &[W, D, RT]),
-        ("--fresnel", &[W, D, RT]),
-        ("--light-samples", &[D, RT]),
-        ("--direct", &[D, RT]),
-        ("--light-selection", &[D, RT]),
-        ("--emitter-sampling", &[D, RT]),
-        ("--aperture-radius", &[D, RT]),
-        ("--focus-distance", &[D, RT]),
-        ("--shutter", &[D, RT]),
+        ("--fresnel", &[W, D, RT, P]),
+        ("--light-samples", &[D, RT, P]),
+        ("--rr-depth", &[P]),
+        ("--rr-threshold", &[P]),
+        ("--direct", &[D, RT, P]),
+        ("--light-selection", &[D, RT, P]),
+        ("--emitter-sampling", &[D, RT, P]),
+        ("--aperture-radius", &[D, RT, P]),
+        ("--focus-distance", &[D, RT, P]),
+        ("--shutter", &[D, RT, P]),
         ("--patch-area", &[R, RT]),
         ("--patches", &[R, RT]),
         ("--form-factors", &[R, RT]),
@@ -45,7 +49,7 @@ const FLAG_PIPELINES: &[(&str, &[Pipeline])] = {
 impl RenderArgs {
     /// Checks that every flag given is one `--pipeline` takes: otherwise one line naming the
     /// flags and the pipelines that take them, e.g. `--light-samples needs --pipeline
-    /// distributed or radiosity-trace, not --pipeline whitted`.
+    /// distributed, radiosity-trace or path, not --pipeline whitted`.
     pub(crate) fn check_pipeline(&self) -> Result<(), String> {
         let given: Vec<&str> = self
             .tracer_flags()
@@ -123,6 +127,10 @@ mod tests {
             "0,0",
             "--light-samples",
             "2",
+            "--rr-depth",
+            "2",
+            "--rr-threshold",
+            "0.5",
             "--direct",
             "mis",
             "--light-selection",

@@ -1,19 +1,20 @@
 //! The `strahl` command-line renderer.
 //!
 //! ```text
-//! strahl render [SCENE] [--pipeline whitted|distributed|gouraud|phong|radiosity|radiosity-trace]
+//! strahl render [SCENE] [--pipeline whitted|distributed|gouraud|phong|radiosity|radiosity-trace|path]
 //!               [--width W] [--height H] [--spp N]
 //!               [--pattern grid|random|jitter|poisson|sobol] [--adaptive] [--max-depth D]
 //!               [--min-weight W] [--fresnel] [--seed S] [--threads T] [--exposure E]
 //!               [--out FILE.png|FILE.exr] [--stats FILE.json] [--ray-tree X,Y]
-//!               distributed only: [--light-samples K] [--direct light|brdf|mis]
+//!               distributed and path: [--light-samples K] [--direct light|brdf|mis]
 //!               [--light-selection all|power|tree] [--emitter-sampling area|solid-angle|projected]
 //!               [--aperture-radius R] [--focus-distance D] [--shutter OPEN,CLOSE]
+//!               path only: [--rr-depth D] [--rr-threshold T]
 //!               radiosity only: [--patch-area A | --patches N]
 //!               [--form-factors analytic|hemicube|raycast] [--hemicube-resolution R]
 //!               [--ff-rays K] [--ff-points P] [--solver jacobi|gauss-seidel|progressive]
 //!               [--tolerance T] [--max-iterations N] [--no-reciprocity] [--radiosity-out FILE.ply]
-//!               [--part K/N [--split samples|tiles]] (whitted, distributed, radiosity-trace)
+//!               [--part K/N [--split samples|tiles]] (whitted, distributed, radiosity-trace, path)
 //! strahl merge PART… --out FILE.exr|FILE.png [--stats FILE.json] [--allow-missing] [--exposure E]
 //! strahl info [SCENE]
 //! strahl compare [SCENE] [--reference FILE.exr] [--size N] [--out DIR] [--quick]
@@ -32,6 +33,7 @@ mod info;
 mod parts;
 mod radiosity;
 mod render;
+mod tracer;
 
 use std::path::Path;
 use std::process::ExitCode;

@@ -15,7 +15,8 @@ use strahl::scene::{Part, Scene};
 use strahl::trace::{Distributed, Whitted};
 
 use crate::args::{FormFactorArg, RenderArgs, SolverArg};
-use crate::render::{Format, json_str, pattern, refocused, resized, whitted, write_image};
+use crate::render::{Format, json_str, refocused, resized, write_image};
+use crate::tracer::{pattern, whitted};
 use crate::{Failure, create_parent, load_scene, write_text};
 
 /// The configuration the flags describe.
@@ -325,7 +326,7 @@ pub(crate) fn run_trace(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
                 .light_samples
                 .unwrap_or(Distributed::default().light_samples),
             stratified: true,
-            direct: crate::render::direct(a),
+            direct: crate::tracer::direct(a),
         },
     };
     let result = combined.render(&scene)?;

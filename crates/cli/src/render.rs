@@ -9,14 +9,12 @@ use indicatif::{ProgressBar, ProgressStyle};
 use strahl::glam::Vec3;
 use strahl::io::image::{PngOptions, write_exr, write_png};
 use strahl::raster::{Pipeline as Raster, Shading, Stats};
-use strahl::sampling::{Pattern, PixelPattern};
+use strahl::sampling::PixelPattern;
 use strahl::scene::{Environment, Image, Part, Scene};
-use strahl::trace::{
-    Adaptive, Cancelled, Control, DirectLight, Distributed, EmitterSampling, LightSelection,
-    Progress, RayTree, Render, Strategy, Whitted,
-};
+use strahl::trace::{Control, Progress, RayTree, Render};
 
-use crate::args::{DirectArg, EmitterSamplingArg, Pipeline, RenderArgs, SelectionArg};
+use crate::args::{Pipeline, RenderArgs};
+use crate::tracer::{Tracer, direct_json, pattern};
 use crate::{Failure, create_parent, load_scene, write_text};
 
 /// The image formats `--out` may name.
@@ -39,149 +37,6 @@ impl Format {
                 "{}: unsupported image format (expected .png or .exr)",
                 path.display()
             ))),
-        }
-    }
-}
-
-/// The pattern of `--pattern`, or its default: the pixel centre for one sample, else the
-/// distributed tracer's default (Sobol') for the pipelines that trace it, jittered for the
-/// others.
-pub(crate) fn pattern(a: &RenderArgs) -> Pattern {
-    a.pattern.unwrap_or(if a.spp() == 1 {
-        Pattern::Grid
-    } else if matches!(a.pipeline, Pipeline::Distributed | Pipeline::RadiosityTrace) {
-        Distributed::default().base.pattern
-    } else {
-        Pattern::Jittered
-    })
-}
-
-/// The tracer the arguments describe.
-pub(crate) fn whitted(a: &RenderArgs) -> Whitted {
-    let d = Whitted::default();
-    let adaptive = a.adaptive.then(|| {
-        let da = Adaptive::default();
-        Adaptive {
-            threshold: a.adaptive_threshold.unwrap_or(da.threshold),
-            max_level: a.adaptive_depth.unwrap_or(da.max_level),
-        }
-    });
-    Whitted {
-        max_depth: a.max_depth(),
-        min_weight: a.min_weight.unwrap_or(d.min_weight),
-        samples_per_pixel: a.spp(),
-        pattern: pattern(a),
-        adaptive,
-        fresnel: a.fresnel,
-        seed: a.seed,
-        ..d
-    }
-}
-
-/// The distributed tracer's direct-light settings from `--direct`, `--light-selection` and
-/// `--emitter-sampling` (each not given: the library's default).
-pub(crate) fn direct(a: &RenderArgs) -> DirectLight {
-    let d = DirectLight::default();
-    DirectLight {
-        strategy: a.direct.map_or(d.strategy, |s| match s {
-            DirectArg::Light => Strategy::Light,
-            DirectArg::Brdf => Strategy::Brdf,
-            DirectArg::Mis => Strategy::Mis,
-        }),
-        selection: a.light_selection.map_or(d.selection, |s| match s {
-            SelectionArg::All => LightSelection::All,
-            SelectionArg::Power => LightSelection::Power,
-            SelectionArg::Tree => LightSelection::Tree,
-        }),
-        sampling: a.emitter_sampling.map_or(d.sampling, |s| match s {
-            EmitterSamplingArg::Area => EmitterSampling::Area,
-            EmitterSamplingArg::SolidAngle => EmitterSampling::SolidAngle,
-            EmitterSamplingArg::Projected => EmitterSampling::Projected,
-        }),
-    }
-}
-
-/// The settings of `direct` as a JSON object.
-pub(crate) fn direct_json(d: &DirectLight) -> String {
-    format!(
-        "{{\"strategy\": \"{:?}\", \"selection\": \"{:?}\", \"sampling\": \"{:?}\"}}",
-        d.strategy, d.selection, d.sampling
-    )
-    .to_lowercase()
-}
-
-/// The renderer `--pipeline` names, configured by the other flags.
-#[derive(Clone, Copy, Debug)]
-enum Tracer {
-    Whitted(Whitted),
-    Distributed(Distributed),
-}
-
-impl Tracer {
-    /// The tracer the arguments describe (Whitted for the rasterizer's pipelines, which
-    /// `run` hands to [`raster`] or the radiosity pipeline before).
-    fn of(a: &RenderArgs) -> Self {
-        match a.pipeline {
-            Pipeline::Distributed => Self::Distributed(Distributed {
-                base: whitted(a),
-                light_samples: a
-                    .light_samples
-                    .unwrap_or(Distributed::default().light_samples),
-                stratified: true,
-                direct: direct(a),
-            }),
-            Pipeline::Whitted
-            | Pipeline::Gouraud
-            | Pipeline::Phong
-            | Pipeline::Radiosity
-            | Pipeline::RadiosityTrace => Self::Whitted(whitted(a)),
-        }
-    }
-
-    /// The same tracer rendering `part` of the render.
-    fn with_part(self, part: Part) -> Self {
-        match self {
-            Self::Whitted(w) => Self::Whitted(Whitted { part, ..w }),
-            Self::Distributed(mut d) => {
-                d.base.part = part;
-                Self::Distributed(d)
-            }
-        }
-    }
-
-    /// The Whitted settings (all of them, for Whitted; the base, for distributed).
-    fn base(&self) -> &Whitted {
-        match self {
-            Self::Whitted(w) => w,
-            Self::Distributed(d) => &d.base,
-        }
-    }
-
-    /// Light samples per shading point, for the distributed tracer.
-    fn light_samples(&self) -> Option<u32> {
-        match self {
-            Self::Whitted(_) => None,
-            Self::Distributed(d) => Some(d.light_samples),
-        }
-    }
-
-    /// The direct-light settings, for the distributed tracer.
-    fn direct(&self) -> Option<DirectLight> {
-        match self {
-            Self::Whitted(_) => None,
-            Self::Distributed(d) => Some(d.direct),
-        }
-    }
-
-    fn render_with(
-        &self,
-        scene: &Scene,
-        geometry: &dyn strahl::geometry::Intersect,
-        control: &Control<'_>,
-    ) -> Result<Render, Cancelled> {
-        match self {
-            Self::Whitted(w) => w.render_with(scene, geometry, control),
-            Self::Distributed(d) => d.render_with(scene, geometry, control),
         }
     }
 }
@@ -326,7 +181,18 @@ pub(crate) fn json_str(s: &str) -> String {
 /// `RenderStats::to_json` with the settings in front, all at the top level.
 fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Tracer, a: &RenderArgs) -> String {
     let direct = tracer.direct().map_or("null".into(), |d| direct_json(&d));
+    let roulette = tracer.roulette().map_or("null".into(), |r| {
+        format!(
+            "{{\"depth\": {}, \"threshold\": {}, \"cap\": {}}}",
+            r.depth, r.threshold, r.cap
+        )
+    });
     let (tracer, light_samples) = (tracer.base(), tracer.light_samples());
+    // No cap (the path tracer's default): null.
+    let max_depth = match tracer.max_depth {
+        u32::MAX => "null".to_string(),
+        d => d.to_string(),
+    };
     let cam = scene.camera();
     let adaptive = tracer.adaptive.map_or("null".into(), |ad| {
         format!(
@@ -336,16 +202,15 @@ fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Tracer, a: &Rend
     });
     let head = format!(
         "{{\"pipeline\": \"{}\", \"scene\": {}, \"width\": {}, \"height\": {}, \"spp\": {}, \
-         \"pattern\": \"{}\", \"adaptive\": {adaptive}, \"max_depth\": {}, \"min_weight\": {}, \
+         \"pattern\": \"{}\", \"adaptive\": {adaptive}, \"max_depth\": {max_depth}, \"min_weight\": {}, \
          \"fresnel\": {}, \"seed\": {}, \"threads\": {}, \"light_samples\": {}, \
-         \"direct\": {direct}, \"aperture_radius\": {}, \"focus_distance\": {}, \"shutter\": [{}, {}], ",
+         \"direct\": {direct}, \"roulette\": {roulette}, \"aperture_radius\": {}, \"focus_distance\": {}, \"shutter\": [{}, {}], ",
         a.pipeline.name(),
         json_str(name),
         scene.camera().width(),
         scene.camera().height(),
         tracer.samples_per_pixel,
         tracer.pattern.name(),
-        tracer.max_depth,
         tracer.min_weight,
         tracer.fresnel,
         tracer.seed,
@@ -498,7 +363,7 @@ pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
             ignored.join(", ")
         );
     }
-    if a.pipeline == Pipeline::Distributed && a.ray_tree.is_some() {
+    if matches!(a.pipeline, Pipeline::Distributed | Pipeline::Path) && a.ray_tree.is_some() {
         eprintln!(
             "note: --ray-tree records the Whitted ray tree (pinhole camera, ideal mirrors and \
              glass, one shadow ray per light)"

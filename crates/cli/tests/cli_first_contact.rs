@@ -41,6 +41,7 @@ fn every_pipeline_warns_about_a_scene_without_light() {
         "phong",
         "radiosity",
         "radiosity-trace",
+        "path",
     ] {
         let mut args = vec!["render", "dark.toml", "--pipeline", p, "--out", "out/d.png"];
         if p.starts_with("radiosity") {
@@ -60,7 +61,7 @@ fn every_pipeline_warns_about_a_scene_without_light() {
 fn point_lights_need_no_warning() {
     let d = dir("points-only");
     std::fs::write(d.join("lit.toml"), with_point_light()).unwrap();
-    for p in ["whitted", "gouraud", "phong", "distributed"] {
+    for p in ["whitted", "gouraud", "phong", "distributed", "path"] {
         let o = ok(&d, &["render", "lit.toml", "--pipeline", p]);
         assert!(!stderr(&o).contains("warning"), "{p}: {}", stderr(&o));
     }
@@ -84,7 +85,7 @@ fn point_lights_need_no_warning() {
 fn the_stats_say_unlit() {
     let d = dir("dark-stats");
     std::fs::write(d.join("dark.toml"), DARK).unwrap();
-    for p in ["whitted", "gouraud", "radiosity"] {
+    for p in ["whitted", "gouraud", "radiosity", "path"] {
         let mut args = vec!["render", "dark.toml", "--pipeline", p, "--stats", "s.json"];
         if p == "radiosity" {
             args.extend(["--patches", "50"]);
@@ -108,11 +109,11 @@ fn flags_in_the_wrong_place_name_the_pipelines_that_take_them() {
     for (args, want) in [
         (
             &["render", "--pipeline", "gouraud", "--max-depth", "2"][..],
-            "--max-depth needs --pipeline whitted, distributed or radiosity-trace, not --pipeline gouraud",
+            "--max-depth needs --pipeline whitted, distributed, radiosity-trace or path, not --pipeline gouraud",
         ),
         (
             &["render", "--light-samples", "2"],
-            "--light-samples needs --pipeline distributed or radiosity-trace, not --pipeline whitted",
+            "--light-samples needs --pipeline distributed, radiosity-trace or path, not --pipeline whitted",
         ),
         (
             &["render", "--pipeline", "distributed", "--patches", "9"],
@@ -189,6 +190,37 @@ fn defaults_are_the_librarys() {
     assert_eq!(
         j["light_samples"].as_u64(),
         Some(u64::from(lib.light_samples))
+    );
+    let path = strahl::trace::PathTracer::default();
+    let args = [
+        "render",
+        "--pipeline",
+        "path",
+        "--width",
+        "4",
+        "--height",
+        "4",
+    ];
+    ok(&d, &[&args[..], &["--stats", "p.json"]].concat());
+    let p = json(&d.join("p.json"));
+    assert_eq!(
+        (p["spp"].as_u64(), p["light_samples"].as_u64()),
+        (
+            Some(u64::from(path.base.base.samples_per_pixel)),
+            Some(u64::from(path.base.light_samples))
+        )
+    );
+    assert_eq!(p["pattern"], path.base.base.pattern.name());
+    assert!(p["max_depth"].is_null() && path.base.base.max_depth == u32::MAX);
+    assert_eq!(
+        (
+            p["roulette"]["depth"].as_u64(),
+            p["roulette"]["cap"].as_f64().map(|c| c as f32)
+        ),
+        (
+            Some(u64::from(path.roulette.depth)),
+            Some(path.roulette.cap)
+        )
     );
     ok(
         &d,

@@ -83,15 +83,15 @@ fn radiosity_flags_elsewhere_are_one_line_errors() {
         ),
         (
             &["render", "--pipeline", "radiosity", "--max-depth", "2"],
-            "--max-depth needs --pipeline whitted, distributed or radiosity-trace, not --pipeline radiosity",
+            "--max-depth needs --pipeline whitted, distributed, radiosity-trace or path, not --pipeline radiosity",
         ),
         (
             &["render", "--pipeline", "radiosity", "--light-samples", "2"],
-            "--light-samples needs --pipeline distributed or radiosity-trace, not --pipeline radiosity",
+            "--light-samples needs --pipeline distributed, radiosity-trace or path, not --pipeline radiosity",
         ),
         (
             &["render", "--pipeline", "whitted", "--light-samples", "2"],
-            "--light-samples needs --pipeline distributed or radiosity-trace, not --pipeline whitted",
+            "--light-samples needs --pipeline distributed, radiosity-trace or path, not --pipeline whitted",
         ),
         (
             &["render", "--pipeline", "radiosity-trace", "--adaptive"],
@@ -151,7 +151,7 @@ fn compare_writes_table_and_plot() {
     let d = dir("compare");
     ok(&d, &["compare", "--quick", "--size", "24", "--out", "cmp"]);
     let csv = std::fs::read_to_string(d.join("cmp/compare.csv")).unwrap();
-    assert_eq!(csv.lines().count(), 1 + 6, "{csv}");
+    assert_eq!(csv.lines().count(), 1 + 7, "{csv}");
     for p in [
         "gouraud",
         "phong",
@@ -159,6 +159,7 @@ fn compare_writes_table_and_plot() {
         "distributed",
         "radiosity",
         "radiosity-trace",
+        "path",
     ] {
         assert!(
             csv.lines().any(|l| l.starts_with(&format!("{p},"))),
@@ -168,7 +169,7 @@ fn compare_writes_table_and_plot() {
     let md = std::fs::read_to_string(d.join("cmp/compare.md")).unwrap();
     assert!(md.contains("| pipeline | setting | time s | MAE / mean | RMSE |"));
     let svg = std::fs::read_to_string(d.join("cmp/compare.svg")).unwrap();
-    assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() == 6);
+    assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() == 7);
 }
 
 /// Radiosity knows only emitting surfaces: a scene lit by a point light renders black by
