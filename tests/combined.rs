@@ -254,3 +254,60 @@ fn mirror_and_glass_show_the_radiosity_lit_room() {
         "{left_d} vs {right_d}"
     );
 }
+
+/// Two independent solutions of the same light transport on the all-diffuse box agree: the
+/// path tracer (unbiased, noisy) and hierarchical radiosity + ray tracing (nearly noise-free
+/// but for its tracer's pixel sampling, biased by its mesh; −0.06 %, −0.04 %, +0.00 % in
+/// the channels' means against Mitsuba's 65 536-spp reference at 256², `cargo bench --bench
+/// path -- radiosity`). At 32², the light's pixels and their neighbours left out (a pixel
+/// beside the light may hold a sliver of it, which the mask's 8 × 8 rays miss), every
+/// channel's mean agrees within 4 standard errors of the difference (from both films'
+/// variances) plus 0.2 % for the radiosity's bias.
+#[test]
+fn path_tracing_and_hierarchical_radiosity_agree_on_the_box() {
+    use strahl::radiosity::Hierarchical;
+    use strahl::trace::PathTracer;
+    const N: u32 = 32;
+    let scene = cornell(N);
+    let light = strahl::area_light_pixels(&scene);
+    let near_light = |x: u32, y: u32| {
+        (x.saturating_sub(1)..(x + 2).min(N))
+            .any(|i| (y.saturating_sub(1)..(y + 2).min(N)).any(|j| light[(j * N + i) as usize]))
+    };
+    let mut path = PathTracer::default();
+    path.base.base.samples_per_pixel = 256;
+    let film = path.render(&scene, &strahl::geometry_of(&scene)).film;
+    let combined = RadiosityTrace {
+        radiosity: Radiosity {
+            hierarchical: Some(Hierarchical::default()),
+            ..Radiosity::default()
+        },
+        tracer: tracer(16),
+    }
+    .render(&scene)
+    .unwrap()
+    .render
+    .film;
+    let zero = Vec3::ZERO.as_dvec3();
+    let (mut p, mut r, mut var, mut n) = (zero, zero, zero, 0.0);
+    for y in 0..N {
+        for x in 0..N {
+            if near_light(x, y) {
+                continue;
+            }
+            p += film.mean(x, y).as_dvec3();
+            r += combined.mean(x, y).as_dvec3();
+            var +=
+                film.variance_of_mean(x, y).as_dvec3() + combined.variance_of_mean(x, y).as_dvec3();
+            n += 1.0;
+        }
+    }
+    let (p, r, se) = (p / n, r / n, var.map(f64::sqrt) / n);
+    let off = (r - p).abs() / p;
+    eprintln!(
+        "path {p}, hierarchical radiosity + ray tracing {r}, standard error of the difference \
+         {se}: off by {off}"
+    );
+    let allowed = 4.0 * se / p + strahl::glam::DVec3::splat(0.002);
+    assert!(off.cmple(allowed).all(), "off {off}, allowed {allowed}");
+}

@@ -34,6 +34,7 @@ fn every_example_writes_its_png() {
         ("whitted", &[]),
         ("distributed", &[]),
         ("radiosity_raytrace", &["150"]),
+        ("path_tracing", &["8"]),
         ("textured_model", &[]),
     ] {
         let png = dir.join(format!("{name}.png"));

@@ -13,14 +13,17 @@
 //! pixels' estimates are independent, so the mean's standard error is the RMS over √pixels).
 //! Radiosity + ray tracing also carries the radiosity solution's own error (Gauss–Seidel to a
 //! relative residual of 10⁻⁴, ray-cast form factors), a few 10⁻⁵ of the mean, which is not
-//! noise: there only the goals are tested.
+//! noise: there only the goals are tested. The path tracer meets the same goals with every
+//! bounce (exact 2), and shows what Russian roulette is for: capped at D bounces it converges
+//! to the truncated series Σₖ₌₀^{D+1} ρᵏ L_e = (1 − ρ^{D+2}) L_e/(1 − ρ) (the last vertex's
+//! direct light is its last term), visibly below 2; with the roulette, to 2.
 
 use std::path::Path;
 
 use strahl::combined::RadiosityTrace;
 use strahl::radiosity::{Meshing, Radiosity};
 use strahl::scene::{Film, Scene};
-use strahl::trace::{Distributed, Whitted};
+use strahl::trace::{Distributed, PathTracer, Roulette, Whitted};
 
 fn furnace() -> Scene {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes/furnace/scene.toml");
@@ -111,5 +114,92 @@ fn radiosity_trace_furnace_is_every_bounce_without_fireflies() {
         &combined.render.film,
         2.0,
         false,
+    );
+}
+
+/// The path tracer at 64 spp (its defaults otherwise), with `roulette` and a depth cap.
+fn path(roulette: Roulette, max_depth: u32) -> PathTracer {
+    let p = PathTracer::default();
+    PathTracer {
+        base: Distributed {
+            base: Whitted {
+                samples_per_pixel: 64,
+                max_depth,
+                ..p.base.base
+            },
+            ..p.base
+        },
+        roulette,
+    }
+}
+
+#[test]
+fn path_furnace_is_every_bounce_without_fireflies() {
+    let scene = furnace();
+    let render = path(Roulette::default(), u32::MAX).render(&scene, &strahl::geometry_of(&scene));
+    let s = render.stats;
+    assert_eq!(
+        (s.drawn.dropped, s.stops.no_hit, s.stops.absorbed),
+        (0, 0, 0)
+    );
+    // No path is capped: every one ends by the roulette.
+    assert_eq!(s.stops.roulette, s.paths());
+    // Every wall is an emitter: the continuation is the light samples' BRDF sample, weighted
+    // by multiple importance sampling where it finds an emitter (everywhere).
+    assert!(s.drawn.mis_weighted >= s.rays.indirect);
+    check("path, 64 spp", &render.film, 2.0, true);
+}
+
+/// A depth cap is biased, the roulette is not. Capped at D = 1 the image converges to
+/// (1 − ρ³)/(1 − ρ) = 1.75, not 2 (within 4 standard errors of 1.75, more than 50 away from
+/// 2); with the roulette from the first bounce at Mitsuba's rule (q = min(max T, 0.95), much
+/// more aggressive than the default) to 2 (within 4 standard errors). 16 spp.
+#[test]
+fn path_roulette_is_unbiased_where_a_depth_cap_is_not() {
+    let scene = furnace();
+    let geometry = strahl::geometry_of(&scene);
+    let stats = |film: &Film, truth: f64| {
+        let (_, _, mean, se) = errors(film, truth);
+        (mean, se)
+    };
+    let mut capped = path(Roulette::default(), 1);
+    capped.base.base.samples_per_pixel = 16;
+    let r = capped.render(&scene, &geometry);
+    assert_eq!(r.stats.stops.max_depth, r.stats.paths());
+    let (mean, se) = stats(&r.film, 1.75);
+    eprintln!(
+        "capped at 1 bounce: mean {:+.4} % of 1.75 (standard error {:.4} %)",
+        100.0 * mean,
+        100.0 * se
+    );
+    assert!(
+        mean.abs() <= 4.0 * se,
+        "capped: {mean} of 1.75, standard error {se}"
+    );
+    let (off, se2) = stats(&r.film, 2.0);
+    assert!(
+        off.abs() > 50.0 * se2,
+        "the cap's bias is visible: {off}, {se2}"
+    );
+
+    let mut roulette = path(
+        Roulette {
+            depth: 1,
+            ..Roulette::MITSUBA
+        },
+        u32::MAX,
+    );
+    roulette.base.base.samples_per_pixel = 16;
+    let r = roulette.render(&scene, &geometry);
+    assert!(r.stats.stops.roulette == r.stats.paths() && r.stats.drawn.roulette > 0);
+    let (mean, se) = stats(&r.film, 2.0);
+    eprintln!(
+        "roulette from the first bounce: mean {:+.4} % of 2 (standard error {:.4} %)",
+        100.0 * mean,
+        100.0 * se
+    );
+    assert!(
+        mean.abs() <= 4.0 * se,
+        "roulette: {mean} of 2, standard error {se}"
     );
 }

@@ -1,14 +1,15 @@
 //! A real asset in every pipeline: the committed glTF model (`examples/assets/`, vertex
 //! normals, texture coordinates, base-colour textures, a normal map, an alpha cut-out, vertex
 //! colours, no light) loads with its default environment and renders in each pipeline; those that use the environment show the
-//! textures (the checker's two colours), radiosity (emitters only) says it is unlit.
+//! textures (the checker's two colours), radiosity (emitters only) says it is unlit, and the
+//! path tracer adds the light the floor and the sphere pass between them.
 
 use strahl::combined::RadiosityTrace;
 use strahl::glam::Vec3;
 use strahl::radiosity::{Meshing, Radiosity};
 use strahl::raster::{Pipeline, Shading};
 use strahl::scene::{Image, LightUse, Scene, Unlit};
-use strahl::trace::{Distributed, Whitted};
+use strahl::trace::{Distributed, PathTracer, Whitted};
 
 fn model() -> Scene {
     let file = concat!(
@@ -94,13 +95,27 @@ fn the_textured_model_renders_in_every_pipeline() {
         ("gouraud", raster(Shading::Gouraud)),
         ("phong", raster(Shading::Phong)),
         ("radiosity-trace", rt.render.image()),
+        (
+            "path",
+            PathTracer::default().render(&scene, &geometry).image(),
+        ),
     ];
+    let mut means = Vec::new();
     for (name, image) in &lit {
         let (mean, contrast) = check(name, image);
         eprintln!("{name}: mean {mean:.4}, neighbour contrast {contrast:.4}");
         assert!(mean > 0.1, "{name}: mean {mean}");
         assert!(contrast > 0.01, "{name}: no texture visible ({contrast})");
+        means.push(mean);
     }
+    // The path tracer: the distributed tracer's direct light plus the interreflection, which
+    // is non-negative: measured 5.1 % of the mean here (0.4725 against 0.4495), where the
+    // path tracer's mean varies by 0.035 % between seeds (16 spp over 48² pixels, four seeds).
+    let (distributed, path) = (means[1], means[5]);
+    assert!(
+        path > 1.01 * distributed,
+        "path {path}, distributed {distributed}"
+    );
     // Radiosity takes emitters only: the environment does not light it, and it says so.
     assert_eq!(scene.unlit(LightUse::Emitters), Some(Unlit::NoLight));
     let solved = strahl::solve_radiosity(
