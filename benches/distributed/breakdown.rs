@@ -1,177 +1,22 @@
 //! Where a pixel sample's time goes: nanoseconds per sample by stage, on the Cornell box
 //! (256 × 256, `DIST_BENCH_BREAKDOWN_SPP` spp, default 64), for each setting, 1 and 2
-//! threads.
-//!
-//! The render is timed whole; the stages whose code is public are then timed alone on the
-//! same work, and what is left is the tracer's own (shading, direct-light sampling and the
-//! recursion's bookkeeping):
-//!
-//! - **camera**: the film offsets of every pixel and its camera rays;
-//! - **sampler**: the numbers the tracer draws per sample (its counts of light, BRDF and
-//!   glossy samples, two dimensions each), from the independent sampler or, with
-//!   [`Pattern::Sobol`], the padded Sobol' one;
-//! - **closest** and **shadow**: the rays the render traced (recorded by a wrapper around
-//!   the BVH in a first render), traced again alone;
-//! - **film**: adding every sample to the tiles;
-//! - **rest**: the render's time minus the above.
-//!
-//! Each stage is the median of 5 runs; ns per sample = seconds × threads / samples (CPU time
-//! per sample, so that 1 and 2 threads compare).
+//! threads; the stages are `benches/shared/stages.rs`'s (camera, sampler, closest and shadow
+//! rays, film, and the rest: the tracer's own shading, direct-light sampling and recursion).
 
 use std::fmt::Write as _;
-use std::sync::Mutex;
-use std::time::Instant;
 
-use rayon::prelude::*;
-use strahl::bvh::Accelerator;
-use strahl::geometry::{Hit, Intersect, Ray};
-use strahl::glam::{UVec2, Vec2, Vec3};
-use strahl::sampling::sobol::SobolPixel;
-use strahl::sampling::{Pattern, PixelPattern, PixelSampler};
-use strahl::scene::{FilmTile, Scene, TileRect};
-use strahl::trace::Distributed;
+use strahl::trace::RenderStats;
 
-use crate::{at, median, settings, with_size};
+#[path = "../shared/stages.rs"]
+mod stages;
 
-/// The BVH, recording every ray it is asked about.
-struct Recorder<'a> {
-    inner: &'a Accelerator,
-    closest: Mutex<Vec<Ray>>,
-    shadow: Mutex<Vec<Ray>>,
-}
+use crate::{at, settings, with_size};
+use stages::{COLUMNS, Work, stages};
 
-impl Intersect for Recorder<'_> {
-    fn intersect(&self, ray: &Ray) -> Option<Hit> {
-        self.closest.lock().expect("not poisoned").push(*ray);
-        self.inner.intersect(ray)
-    }
-    fn occluded(&self, ray: &Ray) -> bool {
-        self.shadow.lock().expect("not poisoned").push(*ray);
-        self.inner.occluded(ray)
-    }
-}
-
-fn time5(mut f: impl FnMut()) -> f64 {
-    median(
-        (0..5)
-            .map(|_| {
-                let s = Instant::now();
-                f();
-                s.elapsed().as_secs_f64()
-            })
-            .collect(),
-    )
-}
-
-/// The stages' seconds for one setting on `threads` threads.
-fn stages(scene: &Scene, geometry: &Accelerator, d: Distributed, threads: usize) -> Vec<f64> {
-    let cam = scene.camera();
-    let (w, h) = (cam.width(), cam.height());
-    let spp = d.base.samples_per_pixel;
-    let recorder = Recorder {
-        inner: geometry,
-        closest: Mutex::new(Vec::new()),
-        shadow: Mutex::new(Vec::new()),
-    };
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(threads)
-        .build()
-        .expect("a thread pool");
-    let recorded = pool.install(|| d.render(scene, &recorder));
-    let (closest, shadow) = (
-        recorder.closest.into_inner().expect("not poisoned"),
-        recorder.shadow.into_inner().expect("not poisoned"),
-    );
-    let samples = recorded.stats.samples;
-    let drawn = recorded.stats.drawn;
-    // The 2-D draws per sample on average; sample s draws ⌊(s + 1)·a⌋ − ⌊s·a⌋ of them.
-    let pairs_per_sample =
-        (drawn.light + drawn.brdf + drawn.gloss + drawn.lens) as f64 / samples.max(1) as f64;
-    let pairs = |s: u64| {
-        ((s + 1) as f64 * pairs_per_sample).floor() as u32
-            - (s as f64 * pairs_per_sample).floor() as u32
-    };
-    let pattern = PixelPattern::new(d.base.pattern, spp, d.base.seed);
-    pool.install(|| {
-        let total = time5(|| {
-            std::hint::black_box(d.render(scene, geometry));
-        });
-        let rays = cam.rays();
-        let camera = time5(|| {
-            (0..h).into_par_iter().for_each(|y| {
-                let mut offsets = vec![Vec2::ZERO; spp as usize];
-                for x in 0..w {
-                    pattern.fill(UVec2::new(x, y), &mut offsets);
-                    for o in &offsets {
-                        let film = Vec2::new(x as f32, y as f32) + *o;
-                        std::hint::black_box(rays.ray(film, Vec2::splat(0.5), 0.0));
-                    }
-                }
-            });
-        });
-        let sobol = d.base.pattern == Pattern::Sobol;
-        let sampler = time5(|| {
-            (0..h).into_par_iter().for_each(|y| {
-                for x in 0..w {
-                    let p = UVec2::new(x, y);
-                    for k in 0..spp {
-                        let n = pairs(u64::from((y * w + x) * spp + k));
-                        if sobol {
-                            let s = SobolPixel::new(p, spp * d.light_samples, d.base.seed);
-                            for j in 0..n {
-                                std::hint::black_box(s.sample_2d(k, 3 + j));
-                            }
-                        } else {
-                            let mut s = PixelSampler::new(p, k, d.base.seed);
-                            s.start_dimension(3);
-                            for _ in 0..n {
-                                std::hint::black_box(s.next_2d());
-                            }
-                        }
-                    }
-                }
-            });
-        });
-        let trace = |rays: &[Ray], shadow: bool| {
-            time5(|| {
-                rays.par_chunks(4096).for_each(|c| {
-                    for r in c {
-                        if shadow {
-                            std::hint::black_box(geometry.occluded(r));
-                        } else {
-                            std::hint::black_box(geometry.intersect(r));
-                        }
-                    }
-                });
-            })
-        };
-        let (tc, ts) = (trace(&closest, false), trace(&shadow, true));
-        let film = time5(|| {
-            let rects: Vec<TileRect> = strahl::scene::Film::new(w, h)
-                .tiles(d.base.tile_size)
-                .collect();
-            rects.par_iter().for_each(|r| {
-                let mut t = FilmTile::new(*r);
-                for y in r.y0..r.y0 + r.height {
-                    for x in r.x0..r.x0 + r.width {
-                        for k in 0..spp {
-                            t.add_sample(x, y, Vec3::splat(k as f32));
-                        }
-                    }
-                }
-                std::hint::black_box(t);
-            });
-        });
-        let parts = [camera, sampler, tc, ts, film];
-        let rest = total - parts.iter().sum::<f64>();
-        let scale = threads as f64 * 1e9 / samples as f64;
-        let mut v = vec![total * scale];
-        v.extend(parts.iter().map(|p| p * scale));
-        v.push(rest * scale);
-        v.push(closest.len() as f64 / samples as f64);
-        v.push(shadow.len() as f64 / samples as f64);
-        v
-    })
+/// The 2-D draws of a distributed render: light, BRDF, glossy and lens samples.
+fn pairs(s: &RenderStats) -> u64 {
+    let d = s.drawn;
+    d.light + d.brdf + d.gloss + d.lens
 }
 
 pub(crate) fn run() {
@@ -181,13 +26,25 @@ pub(crate) fn run() {
     let mut md = format!(
         "## Per-sample cost by stage\n\nCornell box 256×256, {spp} spp; ns of CPU per pixel \
          sample (seconds × threads / samples), medians of 5\n\n\
-         | setting | threads | total | camera | sampler | closest | shadow | film | rest \
-         | closest rays / sample | shadow rays / sample |\n\
+         | setting | threads | {COLUMNS} |\n\
          | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n"
     );
     for (name, d) in settings() {
+        let d = at(d, spp, 0);
+        let render = |g: &dyn strahl::geometry::Intersect| d.render(&scene, g);
+        let work = Work {
+            scene: &scene,
+            geometry: &geometry,
+            render: &render,
+            pattern: d.base.pattern,
+            spp,
+            seed: d.base.seed,
+            points: spp * d.light_samples,
+            tile_size: d.base.tile_size,
+            pairs,
+        };
         for threads in [1, 2] {
-            let v = stages(&scene, &geometry, at(d, spp, 0), threads);
+            let v = stages(&work, threads);
             write!(md, "| {name} | {threads} |").expect("a String");
             for x in &v[..7] {
                 write!(md, " {x:.0} |").expect("a String");

@@ -23,6 +23,7 @@
 //!   (see [`textures`]).
 
 mod breakdown;
+#[path = "../shared/mitsuba.rs"]
 mod mitsuba;
 mod scenes;
 mod textures;
@@ -168,7 +169,7 @@ fn versus_mitsuba() {
         (Ok(a), Ok(b)) => Some((a, b)),
         _ => None,
     };
-    let Some(mut mitsuba) = mitsuba::Mitsuba::start() else {
+    let Some(mut mitsuba) = mitsuba::Mitsuba::start(2) else {
         return;
     };
     let scene = with_size(&strahl::scene::presets::cornell_box(), SIZE);

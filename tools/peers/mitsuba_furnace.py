@@ -8,7 +8,8 @@ keeps it unbiased). Each wall is an 'obj' shape with face_normals=True, a 'diffu
 and an 'area' emitter (one-sided about the normal, as strahl's). The camera sits at
 (0.5, 0.5, 0.02) looking at (0.5, 0.5, 1) with a 90 degree field of view, 64 x 64, box filter;
 the sampler is 'independent', as in the issue's figures. Printed: worst and RMS per-pixel
-relative error and the image mean's relative error, as strahl's tests/furnace.rs prints them.
+relative error and the image mean's relative error, as strahl's tests/furnace.rs prints them,
+and each render's wall time (mi.render plus forcing the image, after one untimed warm-up).
 
 Usage:
   python3 tools/peers/mitsuba_furnace.py --depth 2 --spp 64
@@ -17,6 +18,7 @@ Usage:
 import argparse
 import os
 import sys
+import time
 
 import drjit as dr
 import mitsuba as mi
@@ -60,11 +62,15 @@ def main():
     scene = mi.load_dict(scene_dict(a.depth, a.res, a.sampler))
     print(f"mitsuba {mi.__version__}, {a.variant}, furnace {a.res}x{a.res}, depth {a.depth}, "
           f"{a.spp} spp, sampler {a.sampler}, truth {truth}")
+    np.array(mi.render(scene, spp=a.spp, seed=1000))  # warm-up: the kernels compile
     for seed in range(a.seeds):
+        start = time.perf_counter()
         img = np.array(mi.render(scene, spp=a.spp, seed=seed), dtype=np.float64)[..., :3]
+        wall = time.perf_counter() - start
         rel = img / truth - 1.0
         print(f"seed {seed}: worst pixel {100 * np.abs(rel).max():.2f} %, "
-              f"RMS {100 * np.sqrt((rel ** 2).mean()):.3f} %, mean {100 * rel.mean():+.4f} %")
+              f"RMS {100 * np.sqrt((rel ** 2).mean()):.3f} %, mean {100 * rel.mean():+.4f} %, "
+              f"{wall:.3f} s")
     return 0
 
 

@@ -1,13 +1,14 @@
 //! Mitsuba 3 in the same run: one `tools/peers/mitsuba_cornell.py --serve` process, warmed up
 //! per sample count (its kernels are compiled before timing), asked for renders between
-//! strahl's.
+//! strahl's (the distributed and the path benches share it).
 
 use std::io::{BufRead, BufReader, Write};
 use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
 
 use strahl::scene::Image;
 
-/// A running Mitsuba server (direct light: `--depth 2`, 256 × 256, 2 threads).
+/// A running Mitsuba server (`path` integrator of `--depth` D: 2 the direct light, 64 or −1
+/// every bounce; 256 × 256, 2 threads).
 pub(crate) struct Mitsuba {
     child: Child,
     stdin: ChildStdin,
@@ -17,14 +18,22 @@ pub(crate) struct Mitsuba {
 }
 
 impl Mitsuba {
-    /// Starts the server; `None` (with the reason printed) if Python or Mitsuba is missing.
-    pub(crate) fn start() -> Option<Self> {
+    /// Starts the server with the path integrator's `max_depth`; `None` (with the reason
+    /// printed) if Python or Mitsuba is missing.
+    pub(crate) fn start(depth: i32) -> Option<Self> {
         let script = concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/tools/peers/mitsuba_cornell.py"
         );
         let mut child = match Command::new("python3")
-            .args([script, "--depth", "2", "--threads", "2", "--serve"])
+            .args([
+                script,
+                "--depth",
+                &depth.to_string(),
+                "--threads",
+                "2",
+                "--serve",
+            ])
             .stdin(Stdio::piped())
             .stdout(Stdio::piped())
             .spawn()
