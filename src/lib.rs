@@ -1,7 +1,7 @@
 //! # strahl
 //!
-//! Classic global illumination, fast and accurate: Whitted and distributed ray tracing, radiosity,
-//! the rasterization pipelines of the lecture, and their combination.
+//! Classic global illumination, fast and accurate: Whitted and distributed ray tracing, path
+//! tracing, radiosity, the rasterization pipelines of the lecture, and their combination.
 //!
 //! This facade re-exports each crate of the workspace as a module, and
 //! [`glam`](https://docs.rs/glam/0.34), the one vector library they all share. See
@@ -21,7 +21,7 @@
 //! | [`scene`] | `strahl-scene` | camera, materials, lights, objects, film |
 //! | [`io`] | `strahl-io` | TOML, OBJ/MTL and glTF scenes; EXR and PNG images |
 //! | [`raster`] | `strahl-raster` | the composable rasterization pipeline |
-//! | [`trace`] | `strahl-trace` | Whitted and distributed ray tracing |
+//! | [`trace`] | `strahl-trace` | Whitted, distributed and path tracing |
 //! | [`radiosity`] | `strahl-radiosity` | patches, form factors and solvers |
 //!
 //! ```
