@@ -49,3 +49,10 @@ pub(crate) fn one_line_error(o: &Output) -> String {
     assert!(!err.contains("panicked"), "{err}");
     err
 }
+
+/// The CLI's EXR of the box at 16 × 16 with `extra` arguments, read back.
+pub(crate) fn exr_bytes(d: &Path, name: &str, extra: &[&str]) -> Vec<u8> {
+    let args = ["render", "--width", "16", "--height", "16", "--out", name];
+    ok(d, &[&args[..], extra].concat());
+    std::fs::read(d.join(name)).unwrap()
+}
