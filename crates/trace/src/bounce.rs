@@ -7,7 +7,7 @@ use strahl_geometry::{Frame, Ray, SurfacePoint};
 use strahl_sampling::warp::square_to_phong_lobe;
 use strahl_scene::Material;
 
-use crate::light::{Bounce, Lobes, Mis, Receiver, continuation_weight, mean, positive};
+use crate::light::{Bounce, Lobes, Mis, continuation_weight, mean, positive};
 use crate::optics::reflect;
 use crate::path::Roulette;
 use crate::sampler::Dist;
@@ -122,8 +122,6 @@ pub(crate) struct Vertex<'a> {
     pub(crate) g: Vec3,
     pub(crate) d: Vec3,
     pub(crate) material: &'a Material,
-    /// The emitter the vertex lies on.
-    pub(crate) exclude: Option<u32>,
     pub(crate) time: f32,
     /// The number of bounces before this vertex.
     pub(crate) depth: u32,
@@ -174,6 +172,8 @@ pub(crate) fn next(
     let top = 1.0 - f32::EPSILON / 2.0;
     let m = v.material;
     let lobe = choice.pick(u);
+    // Transmission without a refracted direction (total internal reflection) reflects.
+    let refracts = lobe == Lobe::Transmission && v.refracted.is_some();
     let (ray, factor, bounce) = if lobe == Lobe::Local {
         // The local model: f cos θ / (P p_B), its direction from the BRDF's lobes.
         u = (u / choice.local).min(top);
@@ -187,12 +187,6 @@ pub(crate) fn next(
         let f = m.diffuse_brdf() + m.phong_brdf(reflect(v.d, v.n).dot(dir));
         let density = choice.local * p;
         let bounce = Bounce {
-            rx: Receiver {
-                point: v.lit.point,
-                normal: v.n,
-                time: v.time,
-            },
-            exclude: v.exclude,
             mis: v.mis,
             shininess: m.shininess,
             density,
@@ -201,9 +195,9 @@ pub(crate) fn next(
         (v.lit.spawn(dir), f * (cos / density), Some(bounce))
     } else {
         // Mirror or transmission: k / P, the direction ideal or in the glossy lobe.
-        let (k, p, ideal, reflection) = match (lobe, v.refracted) {
-            (Lobe::Transmission, Some(t)) => (v.kt, choice.transmission, t, false),
-            _ => (v.kr, choice.mirror, v.mirror, true),
+        let (k, p, ideal) = match v.refracted {
+            Some(t) if refracts => (v.kt, choice.transmission, t),
+            _ => (v.kr, choice.mirror, v.mirror),
         };
         if !positive(p) {
             return Err(End::Absorbed);
@@ -211,7 +205,7 @@ pub(crate) fn next(
         let dir = if m.gloss > 0.0 {
             let lobe = glossy(dist, ideal, m.gloss, stats);
             // Reflection leaves on the normal's side, refraction on the other.
-            if (lobe.dot(v.g) > 0.0) != reflection {
+            if (lobe.dot(v.g) > 0.0) == refracts {
                 return Err(End::Absorbed);
             }
             lobe
@@ -239,7 +233,7 @@ pub(crate) fn next(
     // The ray is traced: count it by kind.
     match lobe {
         Lobe::Local => stats.rays.indirect += 1,
-        Lobe::Transmission if v.refracted.is_some() => stats.rays.refraction += 1,
+        _ if refracts => stats.rays.refraction += 1,
         _ => stats.rays.reflection += 1,
     }
     walk.throughput = throughput;

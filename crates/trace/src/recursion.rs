@@ -295,7 +295,6 @@ impl Whitted {
                 g,
                 d,
                 material: &material,
-                exclude: view.area.emitter_of(hit.primitive),
                 time: ray.time,
                 depth,
                 kr,

@@ -104,9 +104,11 @@ impl Estimator<'_> {
         )
     }
 
-    /// What the estimator's weights depend on beyond the point.
+    /// What the estimator's weights depend on.
     fn mis(&self) -> Mis {
         Mis {
+            rx: self.rx,
+            exclude: self.exclude,
             n_light: self.n_light,
             brdf_scale: self.brdf_scale,
             covered: self.covered,
@@ -235,10 +237,14 @@ impl Estimator<'_> {
     }
 }
 
-/// What the weights of one shading point's estimator depend on beyond the point: the path
-/// tracer keeps it to weight the emitter its continuation finds.
+/// What the weights of one shading point's estimator depend on: the path tracer keeps it to
+/// weight the emitter its continuation finds.
 #[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Mis {
+    /// The receiver.
+    pub(crate) rx: Receiver,
+    /// The emitter the point lies on.
+    pub(crate) exclude: Option<u32>,
     /// Light samples per shading point (K).
     pub(crate) n_light: u32,
     /// The factor of the BRDF density in the weights (see `Estimator::brdf_scale`).
@@ -384,13 +390,10 @@ pub(crate) fn direct(
     sum
 }
 
-/// A path tracer's bounce from the local model's lobes: the receiver it left and the weights
-/// of the direct light there, and the continuation's density.
+/// A path tracer's bounce from the local model's lobes: the weights of the direct light at
+/// the point it left, and the continuation's density.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct Bounce {
-    pub(crate) rx: Receiver,
-    /// The emitter the point lies on.
-    pub(crate) exclude: Option<u32>,
     pub(crate) mis: Mis,
     pub(crate) shininess: f32,
     /// P p_B(ω) of the direction taken.
@@ -415,15 +418,15 @@ pub(crate) fn continuation_weight(
     let mut angles = SolidAngles::default();
     let m = from.mis;
     let share = (m.n_light, m.brdf_scale, m.covered);
-    if !brdf_for(lights, &from.rx, share, from.shininess, &mut angles, j) {
+    if !brdf_for(lights, &m.rx, share, from.shininess, &mut angles, j) {
         return 0.0;
     }
-    if from.mis.n_light == 0 {
+    if m.n_light == 0 {
         return 1.0;
     }
-    let selector = lights.selector_with(config.selection, from.rx, from.exclude, from.mis.root);
+    let selector = lights.selector_with(config.selection, m.rx, m.exclude, m.root);
     let e = &lights.emitters[j as usize];
-    let prep = e.prepare(&from.rx, config.sampling);
-    let p_light = selector.pmf(j) * e.pdf_prepared(&from.rx, &prep, w, y);
-    power_heuristic(from.density, from.mis.n_light as f32 * p_light)
+    let prep = e.prepare(&m.rx, config.sampling);
+    let p_light = selector.pmf(j) * e.pdf_prepared(&m.rx, &prep, w, y);
+    power_heuristic(from.density, m.n_light as f32 * p_light)
 }

@@ -54,7 +54,7 @@ impl Method {
 
 /// The shading point that receives the light: position, unit normal facing the viewer (the
 /// side that is lit), and the ray's instant.
-#[derive(Clone, Copy, Debug)]
+#[derive(Clone, Copy, Debug, Default)]
 pub(crate) struct Receiver {
     pub(crate) point: Vec3,
     pub(crate) normal: Vec3,
