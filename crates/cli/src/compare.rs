@@ -79,6 +79,15 @@ fn tracer(spp: u32) -> Distributed {
     }
 }
 
+/// Radiosity + ray tracing with these settings.
+fn combined(radiosity: Radiosity, tracer: Distributed, scene: &Scene) -> Result<Image, Failure> {
+    Ok(RadiosityTrace { radiosity, tracer }
+        .render(scene)?
+        .render
+        .film
+        .to_image())
+}
+
 fn render(run: Run, scene: &Scene) -> Result<Image, Failure> {
     let samples = |spp: u32| (spp > 1).then(|| PixelPattern::new(Pattern::Jittered, spp, 0));
     Ok(match run {
@@ -124,41 +133,29 @@ fn render(run: Run, scene: &Scene) -> Result<Image, Failure> {
             };
             display::render(&solved, scene, &pipeline)?.image
         }
-        Run::RadiosityTrace(..) | Run::Hierarchical(_) => {
-            let (radiosity, spp) = match run {
-                Run::RadiosityTrace(patches, spp) => (
-                    Radiosity {
-                        meshing: Meshing::PatchCount(patches),
-                        ..Radiosity::default()
-                    },
-                    spp,
-                ),
-                Run::Hierarchical(spp) => (
-                    Radiosity {
-                        hierarchical: Some(Hierarchical::default()),
-                        ..Radiosity::default()
-                    },
-                    spp,
-                ),
-                _ => unreachable!("radiosity + ray tracing runs only"),
-            };
-            let tracer = match run {
-                // Its defaults: the Sobol' sampler.
-                Run::Hierarchical(_) => Distributed {
-                    base: Whitted {
-                        samples_per_pixel: spp,
-                        ..Distributed::default().base
-                    },
-                    ..Distributed::default()
+        Run::RadiosityTrace(patches, spp) => combined(
+            Radiosity {
+                meshing: Meshing::PatchCount(patches),
+                ..Radiosity::default()
+            },
+            tracer(spp),
+            scene,
+        )?,
+        // The distributed tracer's defaults: the Sobol' sampler.
+        Run::Hierarchical(spp) => combined(
+            Radiosity {
+                hierarchical: Some(Hierarchical::default()),
+                ..Radiosity::default()
+            },
+            Distributed {
+                base: Whitted {
+                    samples_per_pixel: spp,
+                    ..Distributed::default().base
                 },
-                _ => tracer(spp),
-            };
-            RadiosityTrace { radiosity, tracer }
-                .render(scene)?
-                .render
-                .film
-                .to_image()
-        }
+                ..Distributed::default()
+            },
+            scene,
+        )?,
         Run::Path(spp) => {
             let mut p = PathTracer::default();
             p.base.base.samples_per_pixel = spp;
