@@ -23,6 +23,8 @@
 //!   (see [`textures`]).
 
 mod breakdown;
+#[path = "../shared/measure.rs"]
+mod measure;
 #[path = "../shared/mitsuba.rs"]
 mod mitsuba;
 mod scenes;
@@ -33,13 +35,10 @@ use std::time::Instant;
 
 use strahl::glam::Vec3;
 use strahl::sampling::Pattern;
-use strahl::scene::{Comparison, Image, Light, Scene};
-use strahl::trace::{Distributed, SampleCounts, Whitted};
+use strahl::scene::{Light, Scene};
 
-pub(crate) fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
+pub(crate) use measure::{env_list, median, mse};
+use strahl::trace::{Distributed, SampleCounts, Whitted};
 
 pub(crate) fn with_size(scene: &Scene, size: u32) -> Scene {
     let camera = scene.camera().with_resolution(size, size);
@@ -132,21 +131,6 @@ fn overhead() {
         md * 1e3,
         md / mw
     );
-}
-
-/// The MSE of `image` against `reference` with the `masked` pixels left out.
-pub(crate) fn mse(image: &Image, reference: &Image, masked: &[bool]) -> f64 {
-    Comparison::new(image, reference)
-        .and_then(|c| c.excluding(masked))
-        .expect("same size")
-        .mse()
-}
-
-fn env_list(name: &str, default: &[u32]) -> Vec<u32> {
-    std::env::var(name).map_or_else(
-        |_| default.to_vec(),
-        |s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect(),
-    )
 }
 
 fn versus_mitsuba() {

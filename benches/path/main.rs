@@ -29,6 +29,8 @@
 
 #[path = "../shared/machine.rs"]
 mod machine;
+#[path = "../shared/measure.rs"]
+mod measure;
 #[path = "../shared/mitsuba.rs"]
 mod mitsuba;
 mod radiosity;
@@ -39,20 +41,10 @@ mod stages;
 use std::fmt::Write as _;
 use std::time::Instant;
 
-use strahl::scene::{Comparison, Image, Scene};
+use strahl::scene::{Image, Scene};
+
+pub(crate) use measure::{env_list, median, mse};
 use strahl::trace::{PathTracer, Roulette};
-
-pub(crate) fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
-}
-
-pub(crate) fn env_list(name: &str, default: &[u32]) -> Vec<u32> {
-    std::env::var(name).map_or_else(
-        |_| default.to_vec(),
-        |s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect(),
-    )
-}
 
 /// The Cornell box at `size` × `size`.
 pub(crate) fn cornell(size: u32) -> Scene {
@@ -87,14 +79,6 @@ pub(crate) fn settings() -> Vec<(&'static str, PathTracer)> {
         v.retain(|(name, _)| keep.split(',').any(|k| name.contains(k.trim())));
     }
     v
-}
-
-/// The MSE of `image` against `reference` with the `masked` pixels left out.
-pub(crate) fn mse(image: &Image, reference: &Image, masked: &[bool]) -> f64 {
-    Comparison::new(image, reference)
-        .and_then(|c| c.excluding(masked))
-        .expect("same size")
-        .mse()
 }
 
 /// The per-channel means of `image` over the pixels not `masked`.

@@ -27,6 +27,8 @@ use strahl::sampling::{Pattern, PixelPattern, PixelSampler};
 use strahl::scene::{FilmTile, Scene, TileRect};
 use strahl::trace::{Render, RenderStats};
 
+use crate::measure::median;
+
 /// The BVH, recording every ray it is asked about.
 struct Recorder<'a> {
     inner: &'a Accelerator,
@@ -43,11 +45,6 @@ impl Intersect for Recorder<'_> {
         self.shadow.lock().expect("not poisoned").push(*ray);
         self.inner.occluded(ray)
     }
-}
-
-fn median(mut v: Vec<f64>) -> f64 {
-    v.sort_by(f64::total_cmp);
-    v[v.len() / 2]
 }
 
 fn time5(mut f: impl FnMut()) -> f64 {

@@ -1,0 +1,25 @@
+//! What the distributed and path benches measure with: medians, the MSE with the light's
+//! pixels left out, and lists of numbers from the environment.
+
+use strahl::scene::{Comparison, Image};
+
+pub(crate) fn median(mut v: Vec<f64>) -> f64 {
+    v.sort_by(f64::total_cmp);
+    v[v.len() / 2]
+}
+
+/// The MSE of `image` against `reference` with the `masked` pixels left out.
+pub(crate) fn mse(image: &Image, reference: &Image, masked: &[bool]) -> f64 {
+    Comparison::new(image, reference)
+        .and_then(|c| c.excluding(masked))
+        .expect("same size")
+        .mse()
+}
+
+/// The comma-separated numbers of the environment variable `name`, or `default`.
+pub(crate) fn env_list(name: &str, default: &[u32]) -> Vec<u32> {
+    std::env::var(name).map_or_else(
+        |_| default.to_vec(),
+        |s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect(),
+    )
+}
