@@ -37,7 +37,7 @@ use strahl::glam::Vec3;
 use strahl::sampling::Pattern;
 use strahl::scene::{Light, Scene};
 
-pub(crate) use measure::{env_list, median, mse};
+pub(crate) use measure::{env_list, median, mse, write_csv};
 use strahl::trace::{Distributed, SampleCounts, Whitted};
 
 pub(crate) fn with_size(scene: &Scene, size: u32) -> Scene {
@@ -210,9 +210,7 @@ fn versus_mitsuba() {
         eprintln!("mitsuba section: {spp} spp done");
     }
     println!("{md}");
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
-    std::fs::create_dir_all(dir).expect("create target/bench");
-    std::fs::write(format!("{dir}/distributed_mitsuba.csv"), csv).expect("write the CSV");
+    write_csv("distributed_mitsuba.csv", &csv);
 }
 
 fn main() {

@@ -43,7 +43,7 @@ use std::time::Instant;
 
 use strahl::scene::{Image, Scene};
 
-pub(crate) use measure::{env_list, median, mse};
+pub(crate) use measure::{env_list, median, mse, write_csv};
 use strahl::trace::{PathTracer, Roulette};
 
 /// The Cornell box at `size` × `size`.
@@ -190,13 +190,6 @@ fn versus_mitsuba() {
     }
     println!("{md}");
     write_csv("path_mitsuba.csv", &csv);
-}
-
-/// Writes `target/bench/NAME`.
-pub(crate) fn write_csv(name: &str, csv: &str) {
-    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
-    std::fs::create_dir_all(dir).expect("create target/bench");
-    std::fs::write(format!("{dir}/{name}"), csv).expect("write the CSV");
 }
 
 fn main() {

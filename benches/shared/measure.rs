@@ -1,5 +1,5 @@
 //! What the distributed and path benches measure with: medians, the MSE with the light's
-//! pixels left out, and lists of numbers from the environment.
+//! pixels left out, lists of numbers from the environment, and their CSV files.
 
 use strahl::scene::{Comparison, Image};
 
@@ -14,6 +14,13 @@ pub(crate) fn mse(image: &Image, reference: &Image, masked: &[bool]) -> f64 {
         .and_then(|c| c.excluding(masked))
         .expect("same size")
         .mse()
+}
+
+/// Writes `csv` to `target/bench/NAME`.
+pub(crate) fn write_csv(name: &str, csv: &str) {
+    let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/target/bench");
+    std::fs::create_dir_all(dir).expect("create target/bench");
+    std::fs::write(format!("{dir}/{name}"), csv).expect("write the CSV");
 }
 
 /// The comma-separated numbers of the environment variable `name`, or `default`.
