@@ -51,9 +51,12 @@ OBJECTS = {"floor": WHITE, "ceiling": WHITE, "back_wall": WHITE, "left_wall": RE
            "right_wall": GREEN, "short_block": WHITE, "tall_block": WHITE,
            "light": [0.0, 0.0, 0.0]}
 EMISSION = [17.0, 12.0, 4.0]
+# --scene caustic (tests/scenes/cornell-box/scene-caustic.toml): the blocks removed and a glass
+# sphere (a smooth 'dielectric', ior 1.5 in air) resting on the floor.
+CAUSTIC_SPHERE = {"center": [278.0, 100.0, 240.0], "radius": 100.0, "ior": 1.5}
 
 
-def scene_dict(depth, res):
+def scene_dict(depth, res, scene="cornell"):
     d = {"type": "scene",
          "integrator": {"type": "path", "max_depth": depth},
          "sensor": {"type": "perspective", "fov": 39.307648, "fov_axis": "y",
@@ -64,6 +67,8 @@ def scene_dict(depth, res):
                              "pixel_format": "rgb", "component_format": "float32",
                              "rfilter": {"type": "box"}}}}
     for name, rho in OBJECTS.items():
+        if scene == "caustic" and name.endswith("_block"):
+            continue
         shape = {"type": "obj", "filename": os.path.join(SCENE_DIR, name + ".obj"),
                  "face_normals": True,
                  "bsdf": {"type": "diffuse",
@@ -72,6 +77,10 @@ def scene_dict(depth, res):
             shape["emitter"] = {"type": "area",
                                 "radiance": {"type": "rgb", "value": EMISSION}}
         d[name] = shape
+    if scene == "caustic":
+        c = CAUSTIC_SPHERE
+        d["glass"] = {"type": "sphere", "center": c["center"], "radius": c["radius"],
+                      "bsdf": {"type": "dielectric", "int_ior": c["ior"], "ext_ior": 1.0}}
     return d
 
 
@@ -119,6 +128,8 @@ def main():
     p = argparse.ArgumentParser(description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--variant", default="llvm_ad_rgb")
+    p.add_argument("--scene", default="cornell", choices=["cornell", "caustic"],
+                   help="caustic: no blocks, a glass sphere on the floor")
     p.add_argument("--depth", type=int, default=2, help="2 = direct, -1 = full GI")
     p.add_argument("--spp", type=int, default=256)
     p.add_argument("--res", type=int, default=256)
@@ -139,7 +150,7 @@ def main():
     if a.check_orientation:
         return check_orientation()
 
-    scene = mi.load_dict(scene_dict(a.depth, a.res))
+    scene = mi.load_dict(scene_dict(a.depth, a.res, a.scene))
     if a.serve:
         return serve(scene)
     for i in range(a.warmup):

@@ -60,6 +60,9 @@ pub(crate) enum Pipeline {
     /// Path tracing: the distributed tracer's direct light at every bounce of one path per
     /// sample, indirect light on every surface, paths ended by Russian roulette.
     Path,
+    /// Stochastic progressive photon mapping: --spp passes of camera paths to visible points
+    /// and photons from the lights; caustics, and every other light.
+    Photon,
 }
 
 /// `--direct`.
@@ -128,12 +131,16 @@ impl Pipeline {
             Self::Radiosity => "radiosity",
             Self::RadiosityTrace => "radiosity-trace",
             Self::Path => "path",
+            Self::Photon => "photon",
         }
     }
 
     /// Whether this is a ray tracer (not the rasterizer).
     pub(crate) fn is_tracer(self) -> bool {
-        matches!(self, Self::Whitted | Self::Distributed | Self::Path)
+        matches!(
+            self,
+            Self::Whitted | Self::Distributed | Self::Path | Self::Photon
+        )
     }
 }
 
@@ -186,6 +193,15 @@ fn non_negative(s: &str) -> Result<f32, String> {
         Ok(v)
     } else {
         Err(format!("`{s}` is negative"))
+    }
+}
+
+fn open_unit(s: &str) -> Result<f32, String> {
+    let v = finite(s)?;
+    if v > 0.0 && v < 1.0 {
+        Ok(v)
+    } else {
+        Err(format!("`{s}` is not in (0, 1)"))
     }
 }
 
@@ -288,6 +304,16 @@ pub(crate) struct RenderArgs {
     /// 0.95)); 1 with --rr-depth 5 is Mitsuba's rule [default: 0.1].
     #[arg(long, value_parser = positive)]
     pub(crate) rr_threshold: Option<f32>,
+    /// Photon: photons shot per pass, 1 to 2³⁰ [default: 100000].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1 << 30))]
+    pub(crate) photons: Option<u32>,
+    /// Photon: the initial gather radius in scene units, positive [default: 1 % of the
+    /// scene's bounding-box diagonal].
+    #[arg(long, value_parser = positive)]
+    pub(crate) radius: Option<f32>,
+    /// Photon: the share α of each pass's photons a pixel keeps, in (0, 1) [default: 2/3].
+    #[arg(long, value_parser = open_unit)]
+    pub(crate) alpha: Option<f32>,
     /// Distributed: the camera's thin-lens aperture radius in scene units, 0 a pinhole
     /// [default: the scene camera's].
     #[arg(long, value_parser = non_negative)]
@@ -395,7 +421,7 @@ impl RenderArgs {
             Pipeline::Distributed | Pipeline::RadiosityTrace => {
                 strahl::trace::Distributed::default().base.samples_per_pixel
             }
-            Pipeline::Path => {
+            Pipeline::Path | Pipeline::Photon => {
                 strahl::trace::PathTracer::default()
                     .base
                     .base
@@ -409,7 +435,9 @@ impl RenderArgs {
     /// tracer `PathTracer::default()`, no cap).
     pub(crate) fn max_depth(&self) -> u32 {
         self.max_depth.unwrap_or(match self.pipeline {
-            Pipeline::Path => strahl::trace::PathTracer::default().base.base.max_depth,
+            Pipeline::Path | Pipeline::Photon => {
+                strahl::trace::PathTracer::default().base.base.max_depth
+            }
             _ => strahl::trace::Whitted::default().max_depth,
         })
     }
@@ -457,6 +485,9 @@ impl RenderArgs {
             ("--light-samples", self.light_samples.is_some()),
             ("--rr-depth", self.rr_depth.is_some()),
             ("--rr-threshold", self.rr_threshold.is_some()),
+            ("--photons", self.photons.is_some()),
+            ("--radius", self.radius.is_some()),
+            ("--alpha", self.alpha.is_some()),
             ("--direct", self.direct.is_some()),
             ("--light-selection", self.light_selection.is_some()),
             ("--emitter-sampling", self.emitter_sampling.is_some()),

@@ -123,6 +123,8 @@ fn progress_bar() -> Option<ProgressBar> {
 /// What the render produced.
 struct Output {
     render: Render,
+    /// Photon mapping's passes.
+    passes: Vec<strahl::trace::Pass>,
     tree: Option<RayTree>,
     threads: usize,
 }
@@ -146,7 +148,7 @@ fn trace(scene: &Scene, tracer: &Tracer, a: &RenderArgs) -> Result<Output, Failu
         progress: Some(&report),
         cancel: None,
     };
-    let render = tracer
+    let (render, passes) = tracer
         .render_with(scene, &geometry, &control)
         .map_err(|_| Failure("the render was cancelled".into()))?;
     if let Some(bar) = &bar {
@@ -158,6 +160,7 @@ fn trace(scene: &Scene, tracer: &Tracer, a: &RenderArgs) -> Result<Output, Failu
         .map(|p| tracer.base().ray_tree(scene, &geometry, p.x, p.y).0);
     Ok(Output {
         render,
+        passes,
         tree,
         threads: rayon::current_num_threads(),
     })
@@ -187,6 +190,32 @@ fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Tracer, a: &Rend
             r.depth, r.threshold, r.cap
         )
     });
+    let photon = tracer.photon().map_or("null".into(), |p| {
+        let passes: Vec<String> = out
+            .passes
+            .iter()
+            .map(|q| {
+                format!(
+                    "{{\"emitted\": {}, \"stored\": {}, \"mean_radius\": {}, \"max_radius\": {}, \"seconds\": {}, \"camera_seconds\": {}, \"photon_seconds\": {}, \"gather_seconds\": {}}}",
+                    q.emitted,
+                    q.stored,
+                    q.mean_radius,
+                    q.max_radius,
+                    q.seconds,
+                    q.camera_seconds,
+                    q.photon_seconds,
+                    q.gather_seconds
+                )
+            })
+            .collect();
+        format!(
+            "{{\"photons_per_pass\": {}, \"alpha\": {}, \"initial_radius\": {}, \"passes\": [{}]}}",
+            p.photons,
+            p.alpha,
+            p.initial_radius(scene),
+            passes.join(", ")
+        )
+    });
     let (tracer, light_samples) = (tracer.base(), tracer.light_samples());
     // No cap (the path tracer's default): null.
     let max_depth = match tracer.max_depth {
@@ -204,7 +233,7 @@ fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Tracer, a: &Rend
         "{{\"pipeline\": \"{}\", \"scene\": {}, \"width\": {}, \"height\": {}, \"spp\": {}, \
          \"pattern\": \"{}\", \"adaptive\": {adaptive}, \"max_depth\": {max_depth}, \"min_weight\": {}, \
          \"fresnel\": {}, \"seed\": {}, \"threads\": {}, \"light_samples\": {}, \
-         \"direct\": {direct}, \"roulette\": {roulette}, \"aperture_radius\": {}, \"focus_distance\": {}, \"shutter\": [{}, {}], ",
+         \"direct\": {direct}, \"roulette\": {roulette}, \"photon\": {photon}, \"aperture_radius\": {}, \"focus_distance\": {}, \"shutter\": [{}, {}], ",
         a.pipeline.name(),
         json_str(name),
         scene.camera().width(),
@@ -363,7 +392,11 @@ pub(crate) fn run(a: &RenderArgs) -> Result<(), Failure> {
             ignored.join(", ")
         );
     }
-    if matches!(a.pipeline, Pipeline::Distributed | Pipeline::Path) && a.ray_tree.is_some() {
+    if matches!(
+        a.pipeline,
+        Pipeline::Distributed | Pipeline::Path | Pipeline::Photon
+    ) && a.ray_tree.is_some()
+    {
         eprintln!(
             "note: --ray-tree records the Whitted ray tree (pinhole camera, ideal mirrors and \
              glass, one shadow ray per light)"

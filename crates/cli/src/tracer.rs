@@ -1,11 +1,12 @@
-//! The tracer `strahl render` configures from its flags: Whitted, distributed or path tracing.
+//! The tracer `strahl render` configures from its flags: Whitted, distributed or path tracing,
+//! or photon mapping.
 
 use strahl::geometry::Intersect;
 use strahl::sampling::Pattern;
 use strahl::scene::{Part, Scene};
 use strahl::trace::{
-    Adaptive, Cancelled, Control, DirectLight, Distributed, EmitterSampling, LightSelection,
-    PathTracer, Render, Roulette, Strategy, Whitted,
+    Adaptive, Cancelled, Control, DirectLight, Distributed, EmitterSampling, LightSelection, Pass,
+    PathTracer, Render, Roulette, Sppm, Strategy, Whitted,
 };
 
 use crate::args::{DirectArg, EmitterSamplingArg, Pipeline, RenderArgs, SelectionArg};
@@ -18,7 +19,7 @@ pub(crate) fn pattern(a: &RenderArgs) -> Pattern {
         Pattern::Grid
     } else if matches!(
         a.pipeline,
-        Pipeline::Distributed | Pipeline::RadiosityTrace | Pipeline::Path
+        Pipeline::Distributed | Pipeline::RadiosityTrace | Pipeline::Path | Pipeline::Photon
     ) {
         Distributed::default().base.pattern
     } else {
@@ -86,6 +87,7 @@ pub(crate) enum Tracer {
     Whitted(Whitted),
     Distributed(Distributed),
     Path(PathTracer),
+    Photon(Sppm),
 }
 
 impl Tracer {
@@ -100,21 +102,31 @@ impl Tracer {
             stratified: true,
             direct: direct(a),
         };
+        let path = || {
+            let d = PathTracer::default();
+            let r = Roulette::default();
+            let mut base = distributed();
+            base.light_samples = a.light_samples.unwrap_or(d.base.light_samples);
+            base.base.min_weight = d.base.base.min_weight;
+            PathTracer {
+                base,
+                roulette: Roulette {
+                    depth: a.rr_depth.unwrap_or(r.depth),
+                    threshold: a.rr_threshold.unwrap_or(r.threshold),
+                    ..r
+                },
+            }
+        };
         match a.pipeline {
             Pipeline::Distributed => Self::Distributed(distributed()),
-            Pipeline::Path => {
-                let d = PathTracer::default();
-                let r = Roulette::default();
-                let mut base = distributed();
-                base.light_samples = a.light_samples.unwrap_or(d.base.light_samples);
-                base.base.min_weight = d.base.base.min_weight;
-                Self::Path(PathTracer {
-                    base,
-                    roulette: Roulette {
-                        depth: a.rr_depth.unwrap_or(r.depth),
-                        threshold: a.rr_threshold.unwrap_or(r.threshold),
-                        ..r
-                    },
+            Pipeline::Path => Self::Path(path()),
+            Pipeline::Photon => {
+                let d = Sppm::default();
+                Self::Photon(Sppm {
+                    base: path(),
+                    photons: a.photons.unwrap_or(d.photons),
+                    alpha: a.alpha.unwrap_or(d.alpha),
+                    radius: a.radius.or(d.radius),
                 })
             }
             Pipeline::Whitted
@@ -137,6 +149,10 @@ impl Tracer {
                 p.base.base.part = part;
                 Self::Path(p)
             }
+            Self::Photon(mut p) => {
+                p.base.base.base.part = part;
+                Self::Photon(p)
+            }
         }
     }
 
@@ -144,7 +160,12 @@ impl Tracer {
     fn distributed(&self) -> Option<&Distributed> {
         match self {
             Self::Whitted(_) => None,
-            Self::Distributed(d) | Self::Path(PathTracer { base: d, .. }) => Some(d),
+            Self::Distributed(d)
+            | Self::Path(PathTracer { base: d, .. })
+            | Self::Photon(Sppm {
+                base: PathTracer { base: d, .. },
+                ..
+            }) => Some(d),
         }
     }
 
@@ -152,7 +173,12 @@ impl Tracer {
     pub(crate) fn base(&self) -> &Whitted {
         match self {
             Self::Whitted(w) => w,
-            Self::Distributed(d) | Self::Path(PathTracer { base: d, .. }) => &d.base,
+            Self::Distributed(d)
+            | Self::Path(PathTracer { base: d, .. })
+            | Self::Photon(Sppm {
+                base: PathTracer { base: d, .. },
+                ..
+            }) => &d.base,
         }
     }
 
@@ -170,6 +196,15 @@ impl Tracer {
     pub(crate) fn roulette(&self) -> Option<Roulette> {
         match self {
             Self::Path(p) => Some(p.roulette),
+            Self::Photon(p) => Some(p.base.roulette),
+            _ => None,
+        }
+    }
+
+    /// Photon mapping's settings.
+    pub(crate) fn photon(&self) -> Option<&Sppm> {
+        match self {
+            Self::Photon(p) => Some(p),
             _ => None,
         }
     }
@@ -179,11 +214,15 @@ impl Tracer {
         scene: &Scene,
         geometry: &dyn Intersect,
         control: &Control<'_>,
-    ) -> Result<Render, Cancelled> {
+    ) -> Result<(Render, Vec<Pass>), Cancelled> {
+        let alone = |r: Render| (r, Vec::new());
         match self {
-            Self::Whitted(w) => w.render_with(scene, geometry, control),
-            Self::Distributed(d) => d.render_with(scene, geometry, control),
-            Self::Path(p) => p.render_with(scene, geometry, control),
+            Self::Whitted(w) => w.render_with(scene, geometry, control).map(alone),
+            Self::Distributed(d) => d.render_with(scene, geometry, control).map(alone),
+            Self::Path(p) => p.render_with(scene, geometry, control).map(alone),
+            Self::Photon(p) => p
+                .render_with(scene, geometry, control)
+                .map(|r| (r.render, r.passes)),
         }
     }
 }

@@ -11,6 +11,9 @@
 //!   at every vertex by the same estimator, one bounce per vertex sampled from the surface's
 //!   lobes and combined with the light samples by multiple importance sampling, Russian
 //!   roulette ([`Roulette`]) in place of a depth cap: indirect light on every surface;
+//! - [`Sppm`]: stochastic progressive photon mapping (Hachisuka and Jensen 2009): camera
+//!   paths through mirrors and glass to visible points, photons from every light, radii that
+//!   shrink pass by pass: caustics, and every other light, consistently;
 //! - [`DirectLight`]: how it estimates the direct light of area lights — light samples
 //!   through a light tree and uniform in solid angle (spherical triangles and rectangles,
 //!   cosine-warped), BRDF samples, multiple importance sampling ([`Strategy`],
@@ -39,6 +42,7 @@ pub mod distributed;
 mod light;
 pub mod optics;
 pub mod path;
+pub mod photon;
 mod recursion;
 mod render;
 mod sampler;
@@ -54,8 +58,12 @@ pub use distributed::Distributed;
 pub use light::{DirectLight, EmitterSampling, LightSelection, Strategy};
 #[doc(inline)]
 pub use path::{PathTracer, Roulette};
+#[doc(inline)]
+pub use photon::{Pass, Sppm, SppmRender};
 pub use render::{Cancelled, Control, Progress, Render};
-pub use stats::{LightMethods, PATH_LENGTH_BINS, RayCounts, RenderStats, SampleCounts, StopCounts};
+pub use stats::{
+    LightMethods, PATH_LENGTH_BINS, PhotonCounts, RayCounts, RenderStats, SampleCounts, StopCounts,
+};
 pub use tree::{RayKind, RayNode, RayTree, Stop};
 #[doc(inline)]
 pub use whitted::{Adaptive, Whitted};

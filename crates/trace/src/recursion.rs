@@ -11,6 +11,7 @@ use strahl_scene::PointSource;
 
 use crate::light::{self, Lobes, Mis, Shading};
 use crate::optics::{fresnel_dielectric, reflect, refract};
+use crate::photon::Visible;
 use crate::sampler::Dist;
 use crate::stats::RenderStats;
 use crate::tree::{RayKind, RayNode, RayTree, Stop};
@@ -32,6 +33,9 @@ pub(crate) struct Trace<'r> {
     pub(crate) tree: Option<&'r mut RayTree>,
     /// The distributed tracer's sampler; `None` for Whitted's ideal rays.
     pub(crate) dist: Option<&'r mut Dist>,
+    /// Photon mapping's camera pass: the path ends at its first vertex that chooses the
+    /// local model, recorded here (see [`crate::photon`]).
+    pub(crate) visible: Option<&'r mut Option<Visible>>,
 }
 
 impl Whitted {
@@ -172,8 +176,11 @@ impl Whitted {
         // may sample the local model's lobes); the others after it.
         let shares = PATH.then(|| self.shares(&material, d, n, g, front, smooth));
         let choice = shares.and_then(|(kr, kt, ..)| Choice::new(&material, kr, kt));
+        // Photon mapping's camera paths do not continue from the local model: its direct
+        // light takes its own BRDF samples.
+        let sppm = cx.visible.is_some();
         let continuation = choice
-            .filter(|c| c.local > 0.0 && depth < self.max_depth)
+            .filter(|c| !sppm && c.local > 0.0 && depth < self.max_depth)
             .map(|c| c.local);
         let mut mis = Mis::default();
         let mut env_samples = 0;
@@ -278,7 +285,7 @@ impl Whitted {
         // The path tracer: one lobe on, or the end of the path.
         if let (Some(roulette), Some(dist)) = (roulette, cx.dist.as_deref_mut()) {
             walk.sum += walk.throughput * radiance;
-            let Some(choice) = choice else {
+            let Some(mut choice) = choice else {
                 cx.stats.stops.absorbed += 1;
                 cx.stats.path_ended(depth);
                 return Step::Done(walk.sum);
@@ -287,6 +294,32 @@ impl Whitted {
                 cx.stats.stops.max_depth += 1;
                 cx.stats.path_ended(depth);
                 return Step::Done(walk.sum);
+            }
+            // Photon mapping: the local model, chosen with probability P, makes this the
+            // visible point (weight T / P); the mirror and the glass go on (weight 1 / (1 − P)).
+            if let Some(slot) = cx.visible.as_deref_mut() {
+                let c = &mut choice;
+                if c.local > 0.0 {
+                    let on = c.mirror + c.transmission;
+                    if on <= 0.0 || dist.next_2d().x < c.local {
+                        *slot = Some(Visible {
+                            point: at.point,
+                            n,
+                            g,
+                            d,
+                            material,
+                            weight: walk.throughput / c.local,
+                        });
+                        cx.stats.path_ended(depth);
+                        return Step::Done(walk.sum);
+                    }
+                    walk.throughput /= on;
+                    *c = Choice {
+                        local: 0.0,
+                        mirror: c.mirror / on,
+                        transmission: c.transmission / on,
+                    };
+                }
             }
             let v = Vertex {
                 at: &at,
@@ -425,7 +458,7 @@ impl Whitted {
     /// (both toward the viewer).
     #[allow(clippy::too_many_arguments)]
     #[inline(always)]
-    fn shares(
+    pub(crate) fn shares(
         &self,
         material: &strahl_scene::Material,
         d: Vec3,

@@ -235,6 +235,22 @@ impl Whitted {
         stats: &mut RenderStats,
         tree: Option<&mut RayTree>,
     ) -> Vec3 {
+        self.camera_path(view, film, pixel, index, stats, tree, None)
+    }
+
+    /// [`Whitted::sample`], for photon mapping's camera pass with the slot for its visible
+    /// point.
+    #[allow(clippy::too_many_arguments)]
+    pub(crate) fn camera_path(
+        &self,
+        view: &View<'_>,
+        film: Vec2,
+        pixel: UVec2,
+        index: u32,
+        stats: &mut RenderStats,
+        tree: Option<&mut RayTree>,
+        visible: Option<&mut Option<crate::photon::Visible>>,
+    ) -> Vec3 {
         let camera = view.scene.camera();
         let mut dist = view
             .dist
@@ -258,6 +274,7 @@ impl Whitted {
             stats,
             tree,
             dist: dist.as_mut(),
+            visible,
         };
         if view.dist.is_some_and(|d| d.path.is_some()) {
             self.trace::<true>(view, &ray, 0, Vec3::ONE, RayKind::Primary, None, &mut cx)

@@ -19,6 +19,21 @@ pub struct RayCounts {
     /// The path tracer's bounces sampled from the local model's BRDF (its diffuse and Phong
     /// lobes): the rays that carry indirect light from diffuse and glossy surfaces.
     pub indirect: u64,
+    /// Photon mapping: the photons' rays, from the lights and at every bounce.
+    pub photon: u64,
+}
+
+/// Photon mapping's photons (see [`crate::photon`]).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PhotonCounts {
+    /// Photons that left a light (the density estimate's N_e counts every photon shot,
+    /// these and those whose sample carried nothing).
+    pub emitted: u64,
+    /// Photons stored on surfaces (a photon is stored at every surface with a local model
+    /// it reaches after its first bounce).
+    pub stored: u64,
+    /// Stored photons that fell inside a visible point's radius and counted.
+    pub gathered: u64,
 }
 
 /// Why branches of the ray tree ended.
@@ -135,6 +150,8 @@ pub struct RenderStats {
     /// after the eye ray (the last bin: [`PATH_LENGTH_BINS`] − 1 or more); all zero for the
     /// other tracers.
     pub path_lengths: [u64; PATH_LENGTH_BINS],
+    /// Photon mapping: photons emitted, stored and gathered; zero for the other tracers.
+    pub photons: PhotonCounts,
     /// Wall-clock seconds of the render.
     pub wall_seconds: f64,
     /// Set when the scene has no light the tracer can use ([`Scene::unlit`]): the image is
@@ -151,6 +168,10 @@ impl AddAssign for RenderStats {
         self.rays.reflection += o.rays.reflection;
         self.rays.refraction += o.rays.refraction;
         self.rays.indirect += o.rays.indirect;
+        self.rays.photon += o.rays.photon;
+        self.photons.emitted += o.photons.emitted;
+        self.photons.stored += o.photons.stored;
+        self.photons.gathered += o.photons.gathered;
         self.stops.no_hit += o.stops.no_hit;
         self.stops.max_depth += o.stops.max_depth;
         self.stops.min_weight += o.stops.min_weight;
@@ -175,6 +196,7 @@ impl RenderStats {
             + self.rays.reflection
             + self.rays.refraction
             + self.rays.indirect
+            + self.rays.photon
     }
 
     /// The paths traced by the path tracer (the sum of [`RenderStats::path_lengths`]).
@@ -207,19 +229,20 @@ impl RenderStats {
     }
 
     /// The statistics as a JSON object: `wall_seconds`, `pixel_samples`, `rays` {`primary`,
-    /// `shadow`, `reflection`, `refraction`, `indirect`, `total`}, `stops` {`no_hit`,
+    /// `shadow`, `reflection`, `refraction`, `indirect`, `photon`, `total`}, `stops` {`no_hit`,
     /// `max_depth`, `min_weight`, `roulette`, `absorbed`}, `samples` {`lens`, `time`, `light`,
     /// `no_light`, `light_methods` {`spherical_triangle`, `spherical_rectangle`,
     /// `sphere_cone`, `area`, `bilinear_area`, `cosine`}, `brdf`, `mis_weighted`, `dropped`,
     /// `gloss`, `continuation`, `roulette`}, `paths` {`count`, `mean_length`, `lengths` (the
-    /// histogram [`RenderStats::path_lengths`])}, and `unlit` (`null`, `"no_light"` or
+    /// histogram [`RenderStats::path_lengths`])}, `photons` {`emitted`, `stored`, `gathered`},
+    /// and `unlit` (`null`, `"no_light"` or
     /// `"point_lights_only"`).
     #[must_use]
     pub fn to_json(&self) -> String {
         let d = &self.drawn;
         let m = &d.light_methods;
         format!(
-            "{{\"wall_seconds\": {}, \"pixel_samples\": {}, \"rays\": {{\"primary\": {}, \"shadow\": {}, \"reflection\": {}, \"refraction\": {}, \"indirect\": {}, \"total\": {}}}, \"stops\": {{\"no_hit\": {}, \"max_depth\": {}, \"min_weight\": {}, \"roulette\": {}, \"absorbed\": {}}}, \"samples\": {{\"lens\": {}, \"time\": {}, \"light\": {}, \"no_light\": {}, \"light_methods\": {{\"spherical_triangle\": {}, \"spherical_rectangle\": {}, \"sphere_cone\": {}, \"area\": {}, \"bilinear_area\": {}, \"cosine\": {}}}, \"brdf\": {}, \"mis_weighted\": {}, \"dropped\": {}, \"gloss\": {}, \"continuation\": {}, \"roulette\": {}}}, \"paths\": {{\"count\": {}, \"mean_length\": {}, \"lengths\": [{}]}}, \"unlit\": {}}}",
+            "{{\"wall_seconds\": {}, \"pixel_samples\": {}, \"rays\": {{\"primary\": {}, \"shadow\": {}, \"reflection\": {}, \"refraction\": {}, \"indirect\": {}, \"photon\": {}, \"total\": {}}}, \"stops\": {{\"no_hit\": {}, \"max_depth\": {}, \"min_weight\": {}, \"roulette\": {}, \"absorbed\": {}}}, \"samples\": {{\"lens\": {}, \"time\": {}, \"light\": {}, \"no_light\": {}, \"light_methods\": {{\"spherical_triangle\": {}, \"spherical_rectangle\": {}, \"sphere_cone\": {}, \"area\": {}, \"bilinear_area\": {}, \"cosine\": {}}}, \"brdf\": {}, \"mis_weighted\": {}, \"dropped\": {}, \"gloss\": {}, \"continuation\": {}, \"roulette\": {}}}, \"paths\": {{\"count\": {}, \"mean_length\": {}, \"lengths\": [{}]}}, \"photons\": {{\"emitted\": {}, \"stored\": {}, \"gathered\": {}}}, \"unlit\": {}}}",
             self.wall_seconds,
             self.samples,
             self.rays.primary,
@@ -227,6 +250,7 @@ impl RenderStats {
             self.rays.reflection,
             self.rays.refraction,
             self.rays.indirect,
+            self.rays.photon,
             self.total_rays(),
             self.stops.no_hit,
             self.stops.max_depth,
@@ -252,6 +276,9 @@ impl RenderStats {
             self.paths(),
             self.mean_path_length(),
             self.path_lengths.map(|c| c.to_string()).join(", "),
+            self.photons.emitted,
+            self.photons.stored,
+            self.photons.gathered,
             self.unlit
                 .map_or_else(|| "null".to_owned(), |u| format!("\"{}\"", u.name()))
         )

@@ -142,6 +142,16 @@ impl EnvLight {
         (1.0 - UNIFORM_SHARE) * image + UNIFORM_SHARE / (4.0 * PI)
     }
 
+    /// A direction toward the environment for the 2-D number `u`, with its solid-angle
+    /// density: the image's importance (mixed with the uniform share) for a map, uniform over
+    /// the sphere for a constant environment (photon mapping's emission).
+    pub(crate) fn sample_direction(&self, u: Vec2) -> (Vec3, f32) {
+        match self.sample(u) {
+            Some(d) => (d, self.pdf(d)),
+            None => (square_to_uniform_sphere(u), 1.0 / (4.0 * PI)),
+        }
+    }
+
     /// The environment's direct light at `s`: K light samples and K BRDF samples weighted by
     /// the power heuristic (for an image), or K BRDF samples alone (uniform: the BRDF's
     /// density is then the integrand's shape, up to the specular lobe). With the path
