@@ -225,6 +225,7 @@ fn mitsuba() {
             let combined = strahl::combined::RadiosityTrace {
                 radiosity: *r,
                 tracer: tracer(),
+                ..strahl::combined::RadiosityTrace::default()
             };
             let t = Instant::now();
             let out = combined.render(&scene).expect("renders");

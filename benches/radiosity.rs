@@ -281,6 +281,7 @@ fn mitsuba() {
                 stratified: true,
                 ..Distributed::default()
             },
+            ..strahl::combined::RadiosityTrace::default()
         };
         let (mut times, mut image) = (Vec::new(), None);
         for _ in 0..3 {

@@ -47,6 +47,7 @@ fn main() -> Result<(), Box<dyn Error>> {
             stratified: true,
             ..Distributed::default()
         },
+        ..RadiosityTrace::default()
     };
     let result = pipeline.render(&scene)?;
     if let Some(dir) = out.parent() {

@@ -16,8 +16,12 @@
 //! final gather at the vertices) are interpolated over the patch found below each hit (a short
 //! ray along −n into the patch mesh), and the tracer adds `ρ/π · H_ind(x)` through
 //! [`Ambient`]. The radiosity pass sees every surface as diffuse with
-//! its diffuse reflectance: mirrors and glass absorb there (light they pass on is missing
-//! from the indirect term — caustics aside), but are traced exactly in the second pass.
+//! its diffuse reflectance: mirrors and glass absorb there, but are traced exactly in the
+//! second pass. Where the scene has mirrors, glass, point lights or an environment, a photon
+//! pass ([`Caustics`], Jensen's multi-pass method) adds what the patches cannot see: the
+//! caustics at the eye's hits, and the caustics' and the point lights' and environment's
+//! light to the patches' emission, so that it is interreflected (which paths each part
+//! carries: [`Caustics`]).
 //!
 //! The composition lives here, in the facade: `strahl-trace` knows only the [`Ambient`] trait,
 //! `strahl-radiosity` nothing of the tracer.
@@ -28,6 +32,10 @@ use strahl_geometry::{Intersect, Ray};
 use strahl_radiosity::{FormFactors, PatchMesh, Radiosity, RadiosityError, Solved};
 use strahl_scene::Scene;
 use strahl_trace::{Ambient, Control, Distributed, Render};
+
+mod caustics;
+
+pub use caustics::{CAUSTIC_RADIUS, Caustics};
 
 /// The radiosity solution's indirect light, looked up at surface points.
 pub struct IndirectLight {
@@ -151,13 +159,26 @@ impl Ambient for IndirectLight {
 
 /// The combined renderer: a radiosity pass, then the distributed tracer with the indirect
 /// light of the solution (a `Distributed` with one light sample and a pinhole is Whitted with
-/// area lights sampled).
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+/// area lights sampled), with a photon pass where the scene needs one.
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct RadiosityTrace {
     /// The first pass.
     pub radiosity: Radiosity,
     /// The second pass.
     pub tracer: Distributed,
+    /// The photon pass, used where [`Caustics::needed`] says so; `None`: never.
+    pub caustics: Option<Caustics>,
+}
+
+impl Default for RadiosityTrace {
+    /// The radiosity, tracer and photon passes' defaults.
+    fn default() -> Self {
+        Self {
+            radiosity: Radiosity::default(),
+            tracer: Distributed::default(),
+            caustics: Some(Caustics::default()),
+        }
+    }
 }
 
 /// What [`RadiosityTrace::render`] returns.
@@ -169,6 +190,8 @@ pub struct CombinedRender {
     pub solved: Solved,
     /// Seconds of the first pass (meshing, form factors, solve, lookup structure).
     pub radiosity_seconds: f64,
+    /// Photons stored by the photon pass (0 without one), and its seconds.
+    pub photons: (u64, f64),
 }
 
 impl RadiosityTrace {
@@ -191,10 +214,27 @@ impl RadiosityTrace {
         control: &Control<'_>,
     ) -> Result<CombinedRender, RadiosityError> {
         let t = std::time::Instant::now();
+        let geometry = crate::geometry_of(scene);
+        let map = self
+            .caustics
+            .filter(|_| Caustics::needed(scene))
+            .map(|c| c.shoot(scene, &geometry, &self.tracer));
+        let photon_seconds = t.elapsed().as_secs_f64();
         // One BVH over the patches serves the form factors and the lookups.
-        let mesh = self.radiosity.mesh(scene)?;
+        let flat = self.radiosity.hierarchical.is_none();
+        let clear = match &map {
+            Some(_) if flat => caustics::without_glass(scene)?,
+            _ => None,
+        };
+        let mesh = self.radiosity.mesh(clear.as_ref().unwrap_or(scene))?;
         let patches = Accelerator::new(mesh.primitives());
-        let solved = self.radiosity.solve(mesh, &patches)?;
+        let received = match &map {
+            Some(m) if flat => Some(caustics::received(&mesh, &patches, m)),
+            _ => None,
+        };
+        let solved = self
+            .radiosity
+            .solve_received(mesh, &patches, received.as_deref())?;
         // Hierarchical radiosity solves on the input polygons and returns its leaves.
         let patches = if solved.hierarchy.is_some() {
             Accelerator::new(solved.mesh.primitives())
@@ -202,11 +242,11 @@ impl RadiosityTrace {
             patches
         };
         let indirect = IndirectLight::with_geometry(&solved, &self.radiosity, patches);
-        let radiosity_seconds = t.elapsed().as_secs_f64();
-        let geometry = crate::geometry_of(scene);
+        let ambient = caustics::WithCaustics::new(&indirect, map.as_ref());
+        let radiosity_seconds = t.elapsed().as_secs_f64() - photon_seconds;
         let render = match self
             .tracer
-            .render_with_ambient(scene, &geometry, &indirect, control)
+            .render_with_ambient(scene, &geometry, &ambient, control)
         {
             Ok(r) => r,
             Err(c) => *c.partial,
@@ -215,6 +255,10 @@ impl RadiosityTrace {
             render,
             solved,
             radiosity_seconds,
+            photons: (
+                map.as_ref().map_or(0, |m| m.photons().len() as u64),
+                photon_seconds,
+            ),
         })
     }
 }

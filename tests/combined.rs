@@ -60,6 +60,7 @@ fn direct_part_is_the_distributed_image() {
             ..Radiosity::default()
         },
         tracer: t,
+        ..RadiosityTrace::default()
     }
     .render(&scene)
     .unwrap()
@@ -126,6 +127,7 @@ fn agrees_with_the_radiosity_pipeline_on_the_walls() {
     let combined = RadiosityTrace {
         radiosity,
         tracer: tracer(16),
+        ..RadiosityTrace::default()
     }
     .render(&scene)
     .unwrap();
@@ -198,6 +200,7 @@ fn mirror_and_glass_show_the_radiosity_lit_room() {
             ..Radiosity::default()
         },
         tracer: t,
+        ..RadiosityTrace::default()
     }
     .render(&scene)
     .unwrap()
@@ -283,6 +286,7 @@ fn path_tracing_and_hierarchical_radiosity_agree_on_the_box() {
             ..Radiosity::default()
         },
         tracer: tracer(16),
+        ..RadiosityTrace::default()
     }
     .render(&scene)
     .unwrap()

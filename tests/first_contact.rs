@@ -129,6 +129,7 @@ fn every_pipeline_reports_a_scene_without_light() {
     let combined = RadiosityTrace {
         radiosity: radiosity(),
         tracer: Distributed::default(),
+        ..RadiosityTrace::default()
     }
     .render(&scene)
     .unwrap();

@@ -106,6 +106,7 @@ fn radiosity_trace_furnace_is_every_bounce_without_fireflies() {
             ..Radiosity::default()
         },
         tracer: tracer(2),
+        ..RadiosityTrace::default()
     }
     .render(&scene)
     .expect("the radiosity pass succeeds");

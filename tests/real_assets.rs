@@ -80,6 +80,7 @@ fn the_textured_model_renders_in_every_pipeline() {
             ..Radiosity::default()
         },
         tracer: Distributed::default(),
+        ..RadiosityTrace::default()
     }
     .render(&scene)
     .unwrap();

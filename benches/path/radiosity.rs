@@ -43,6 +43,7 @@ pub(crate) fn run() {
             },
             ..Distributed::default()
         },
+        ..RadiosityTrace::default()
     };
     let (mut times, mut hr) = (Vec::new(), None);
     for _ in 0..3 {

@@ -8,7 +8,7 @@ use std::process::{Child, ChildStdin, ChildStdout, Command, Stdio};
 use strahl::scene::Image;
 
 /// A running Mitsuba server (`path` integrator of `--depth` D: 2 the direct light, 64 or −1
-/// every bounce; 256 × 256, 2 threads).
+/// every bounce; the Cornell box or the caustic scene, 2 threads).
 pub(crate) struct Mitsuba {
     child: Child,
     stdin: ChildStdin,
@@ -18,9 +18,16 @@ pub(crate) struct Mitsuba {
 }
 
 impl Mitsuba {
-    /// Starts the server with the path integrator's `max_depth`; `None` (with the reason
-    /// printed) if Python or Mitsuba is missing.
+    /// Starts the server with the path integrator's `max_depth` on the Cornell box at
+    /// 256 × 256; `None` (with the reason printed) if Python or Mitsuba is missing.
+    #[allow(dead_code)]
     pub(crate) fn start(depth: i32) -> Option<Self> {
+        Self::start_scene(depth, "cornell", 256)
+    }
+
+    /// [`Mitsuba::start`] with the script's `--scene` (`cornell` or `caustic`) at `res` ×
+    /// `res`.
+    pub(crate) fn start_scene(depth: i32, scene: &str, res: u32) -> Option<Self> {
         let script = concat!(
             env!("CARGO_MANIFEST_DIR"),
             "/tools/peers/mitsuba_cornell.py"
@@ -32,6 +39,10 @@ impl Mitsuba {
                 &depth.to_string(),
                 "--threads",
                 "2",
+                "--scene",
+                scene,
+                "--res",
+                &res.to_string(),
                 "--serve",
             ])
             .stdin(Stdio::piped())

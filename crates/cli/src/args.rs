@@ -304,13 +304,21 @@ pub(crate) struct RenderArgs {
     /// 0.95)); 1 with --rr-depth 5 is Mitsuba's rule [default: 0.1].
     #[arg(long, value_parser = positive)]
     pub(crate) rr_threshold: Option<f32>,
-    /// Photon: photons shot per pass, 1 to 2³⁰ [default: 100000].
+    /// Photon: photons shot per pass, 1 to 2³⁰ [default: one per pixel].
     #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1 << 30))]
     pub(crate) photons: Option<u32>,
     /// Photon: the initial gather radius in scene units, positive [default: 1 % of the
     /// scene's bounding-box diagonal].
     #[arg(long, value_parser = positive)]
     pub(crate) radius: Option<f32>,
+    /// Radiosity-trace: no photon pass (caustics, and the light of point lights and the
+    /// environment, left out of the indirect light) [default: a photon pass where the scene
+    /// has mirrors, glass, point lights or an environment].
+    #[arg(long)]
+    pub(crate) no_caustics: bool,
+    /// Radiosity-trace: photons the photon pass shoots, 1 to 2³⁰ [default: 2097152].
+    #[arg(long, value_parser = clap::value_parser!(u32).range(1..=1 << 30))]
+    pub(crate) caustic_photons: Option<u32>,
     /// Photon: the share α of each pass's photons a pixel keeps, in (0, 1) [default: 2/3].
     #[arg(long, value_parser = open_unit)]
     pub(crate) alpha: Option<f32>,
@@ -421,12 +429,13 @@ impl RenderArgs {
             Pipeline::Distributed | Pipeline::RadiosityTrace => {
                 strahl::trace::Distributed::default().base.samples_per_pixel
             }
-            Pipeline::Path | Pipeline::Photon => {
+            Pipeline::Path => {
                 strahl::trace::PathTracer::default()
                     .base
                     .base
                     .samples_per_pixel
             }
+            Pipeline::Photon => strahl::trace::Sppm::default().base.base.base.samples_per_pixel,
             _ => 1,
         })
     }
@@ -488,6 +497,8 @@ impl RenderArgs {
             ("--photons", self.photons.is_some()),
             ("--radius", self.radius.is_some()),
             ("--alpha", self.alpha.is_some()),
+            ("--no-caustics", self.no_caustics),
+            ("--caustic-photons", self.caustic_photons.is_some()),
             ("--direct", self.direct.is_some()),
             ("--light-selection", self.light_selection.is_some()),
             ("--emitter-sampling", self.emitter_sampling.is_some()),

@@ -81,7 +81,7 @@ fn tracer(spp: u32) -> Distributed {
 
 /// Radiosity + ray tracing with these settings.
 fn combined(radiosity: Radiosity, tracer: Distributed, scene: &Scene) -> Result<Image, Failure> {
-    Ok(RadiosityTrace { radiosity, tracer }
+    Ok(RadiosityTrace { radiosity, tracer, ..RadiosityTrace::default() }
         .render(scene)?
         .render
         .film

@@ -30,6 +30,8 @@ const FLAG_PIPELINES: &[(&str, &[Pipeline])] = {
         ("--photons", &[PM]),
         ("--radius", &[PM]),
         ("--alpha", &[PM]),
+        ("--no-caustics", &[RT]),
+        ("--caustic-photons", &[RT]),
         ("--patch-area", &[R, RT]),
         ("--patches", &[R, RT]),
         ("--form-factors", &[R, RT]),
@@ -53,7 +55,7 @@ const FLAG_PIPELINES: &[(&str, &[Pipeline])] = {
 impl RenderArgs {
     /// Checks that every flag given is one `--pipeline` takes: otherwise one line naming the
     /// flags and the pipelines that take them, e.g. `--light-samples needs --pipeline
-    /// distributed, radiosity-trace or path, not --pipeline whitted`.
+    /// distributed, radiosity-trace, path or photon, not --pipeline whitted`.
     pub(crate) fn check_pipeline(&self) -> Result<(), String> {
         let given: Vec<&str> = self
             .tracer_flags()
@@ -179,6 +181,15 @@ mod tests {
             "0/2",
             "--split",
             "tiles",
+            "--photons",
+            "9",
+            "--radius",
+            "1",
+            "--alpha",
+            "0.5",
+            "--no-caustics",
+            "--caustic-photons",
+            "9",
         ];
         let Command::Render(a) = Cli::try_parse_from(every).expect("parses").command else {
             panic!("not render");

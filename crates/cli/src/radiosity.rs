@@ -4,7 +4,7 @@
 use std::fmt::Write as _;
 use std::time::Instant;
 
-use strahl::combined::RadiosityTrace;
+use strahl::combined::{Caustics, RadiosityTrace};
 use strahl::radiosity::display::{self, write_ply};
 use strahl::radiosity::{
     FormFactorMethod, Hierarchical, Meshing, Radiosity, Settings, Solved, Solver,
@@ -328,6 +328,13 @@ pub(crate) fn run_trace(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
             stratified: true,
             direct: crate::tracer::direct(a),
         },
+        caustics: (!a.no_caustics).then(|| {
+            let d = Caustics::default();
+            Caustics {
+                photons: a.caustic_photons.unwrap_or(d.photons),
+                ..d
+            }
+        }),
     };
     let result = combined.render(&scene)?;
     crate::warn_unlit("radiosity-trace", result.render.stats.unlit);
@@ -358,8 +365,10 @@ pub(crate) fn run_trace(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
     let wall = start.elapsed().as_secs_f64();
     if let Some(path) = &a.stats {
         let extra = format!(
-            ", \"radiosity_seconds\": {}, \"light_samples\": {}, \"trace\": {}",
+            ", \"radiosity_seconds\": {}, \"caustic_photons\": {}, \"photon_seconds\": {}, \"light_samples\": {}, \"trace\": {}",
             result.radiosity_seconds,
+            result.photons.0,
+            result.photons.1,
             combined.tracer.light_samples,
             result.render.stats.to_json()
         );
@@ -368,8 +377,16 @@ pub(crate) fn run_trace(a: &RenderArgs, start: Instant) -> Result<(), Failure> {
         write_text(path, &json)?;
     }
     let (w, h) = (scene.camera().width(), scene.camera().height());
+    let photons = if result.photons.0 > 0 {
+        format!(
+            "{} photons stored in {:.2} s, ",
+            result.photons.0, result.photons.1
+        )
+    } else {
+        String::new()
+    };
     eprintln!(
-        "wrote {} ({w}×{h}, radiosity-trace): {} patches in {:.2} s, tracing {:.2} s \
+        "wrote {} ({w}×{h}, radiosity-trace): {photons}{} patches in {:.2} s, tracing {:.2} s \
          ({} spp, {} light samples, {} rays), total {wall:.2} s",
         a.out.display(),
         solved.mesh.len(),

@@ -210,7 +210,7 @@ fn stats_json(out: &Output, scene: &Scene, name: &str, tracer: &Tracer, a: &Rend
             .collect();
         format!(
             "{{\"photons_per_pass\": {}, \"alpha\": {}, \"initial_radius\": {}, \"passes\": [{}]}}",
-            p.photons,
+            p.photons_for(scene),
             p.alpha,
             p.initial_radius(scene),
             passes.join(", ")

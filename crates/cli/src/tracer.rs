@@ -124,7 +124,7 @@ impl Tracer {
                 let d = Sppm::default();
                 Self::Photon(Sppm {
                     base: path(),
-                    photons: a.photons.unwrap_or(d.photons),
+                    photons: a.photons.or(d.photons),
                     alpha: a.alpha.unwrap_or(d.alpha),
                     radius: a.radius.or(d.radius),
                 })

@@ -109,11 +109,11 @@ fn flags_in_the_wrong_place_name_the_pipelines_that_take_them() {
     for (args, want) in [
         (
             &["render", "--pipeline", "gouraud", "--max-depth", "2"][..],
-            "--max-depth needs --pipeline whitted, distributed, radiosity-trace or path, not --pipeline gouraud",
+            "--max-depth needs --pipeline whitted, distributed, radiosity-trace, path or photon, not --pipeline gouraud",
         ),
         (
             &["render", "--light-samples", "2"],
-            "--light-samples needs --pipeline distributed, radiosity-trace or path, not --pipeline whitted",
+            "--light-samples needs --pipeline distributed, radiosity-trace, path or photon, not --pipeline whitted",
         ),
         (
             &["render", "--pipeline", "distributed", "--patches", "9"],

@@ -83,15 +83,15 @@ fn radiosity_flags_elsewhere_are_one_line_errors() {
         ),
         (
             &["render", "--pipeline", "radiosity", "--max-depth", "2"],
-            "--max-depth needs --pipeline whitted, distributed, radiosity-trace or path, not --pipeline radiosity",
+            "--max-depth needs --pipeline whitted, distributed, radiosity-trace, path or photon, not --pipeline radiosity",
         ),
         (
             &["render", "--pipeline", "radiosity", "--light-samples", "2"],
-            "--light-samples needs --pipeline distributed, radiosity-trace or path, not --pipeline radiosity",
+            "--light-samples needs --pipeline distributed, radiosity-trace, path or photon, not --pipeline radiosity",
         ),
         (
             &["render", "--pipeline", "whitted", "--light-samples", "2"],
-            "--light-samples needs --pipeline distributed, radiosity-trace or path, not --pipeline whitted",
+            "--light-samples needs --pipeline distributed, radiosity-trace, path or photon, not --pipeline whitted",
         ),
         (
             &["render", "--pipeline", "radiosity-trace", "--adaptive"],

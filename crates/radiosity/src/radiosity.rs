@@ -119,7 +119,59 @@ impl Radiosity {
         mesh: PatchMesh,
         geometry: &dyn Intersect,
     ) -> Result<Solved, RadiosityError> {
-        let unlit = unlit(&mesh);
+        self.solve_received(mesh, geometry, None)
+    }
+
+    /// [`Radiosity::solve`] with irradiance `received` by each patch from outside the
+    /// patches' exchange (light of point lights, the environment or caustics, which a photon
+    /// pass found): patch i then leaves with
+    ///
+    /// ```text
+    /// Bᵢ = Eᵢ + ρᵢ (Hᵢ + Σⱼ Fᵢⱼ Bⱼ),
+    /// ```
+    ///
+    /// solved as emission Eᵢ + ρᵢ Hᵢ; the form factors, and the mesh's emission in the
+    /// solution, are the patches' own. Hierarchical radiosity (uniform emission per input
+    /// polygon) does not take it.
+    ///
+    /// # Errors
+    /// As [`Radiosity::solve`]; [`RadiosityError::Meshing`] if `received` is not one value
+    /// per patch, or the solution is hierarchical.
+    pub fn solve_received(
+        &self,
+        mesh: PatchMesh,
+        geometry: &dyn Intersect,
+        received: Option<&[Vec3]>,
+    ) -> Result<Solved, RadiosityError> {
+        if let Some(h) = received {
+            if h.len() != mesh.len() || self.hierarchical.is_some() {
+                return Err(RadiosityError::Meshing(format!(
+                    "received irradiance: {} values for {} patches{}",
+                    h.len(),
+                    mesh.len(),
+                    if self.hierarchical.is_some() {
+                        ", and hierarchical radiosity takes none"
+                    } else {
+                        ""
+                    }
+                )));
+            }
+        }
+        let emission: Vec<Vec3> = match received {
+            Some(h) => mesh
+                .emission
+                .iter()
+                .zip(&mesh.reflectance)
+                .zip(h)
+                .map(|((e, rho), h)| *e + *rho * *h)
+                .collect(),
+            None => mesh.emission.clone(),
+        };
+        let unlit = if emission.iter().any(|e| e.max_element() > 0.0) {
+            None
+        } else {
+            unlit(&mesh)
+        };
         if let Some(h) = &self.hierarchical {
             let t = Instant::now();
             let solved = hierarchy::solve(&mesh, geometry, h, &self.settings, self.seed)?;
@@ -147,7 +199,7 @@ impl Radiosity {
             let solution = shoot(
                 &areas,
                 &mesh.reflectance,
-                &mesh.emission,
+                &emission,
                 &self.settings,
                 &mut |i, out: &mut Vec<(u32, f32)>| {
                     let t = Instant::now();
@@ -187,7 +239,7 @@ impl Radiosity {
                 form_factors: &matrix,
                 areas: &areas,
                 reflectance: &mesh.reflectance,
-                emission: &mesh.emission,
+                emission: &emission,
             },
             &self.settings,
         )?;

@@ -163,7 +163,7 @@ fn a_uniform_environment_sends_its_irradiance() {
 /// SPPM with its defaults at `passes` passes and `photons` per pass.
 fn sppm(passes: u32, photons: u32) -> Sppm {
     Sppm {
-        photons,
+        photons: Some(photons),
         ..Sppm::default()
     }
     .with_passes(passes)

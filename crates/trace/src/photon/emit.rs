@@ -11,6 +11,7 @@ use strahl_sampling::warp::{
 };
 use strahl_scene::Light;
 
+use super::walk::LightKind;
 use crate::light::{Shape, mean, positive};
 use crate::sampler::Dist;
 use crate::view::View;
@@ -42,6 +43,7 @@ pub(crate) struct Sources {
 pub(crate) struct Emitted {
     pub(crate) ray: Ray,
     pub(crate) flux: Vec3,
+    pub(crate) light: LightKind,
 }
 
 impl Sources {
@@ -134,6 +136,7 @@ impl Sources {
                 Emitted {
                     ray: at.spawn(dir),
                     flux: e.radiance * (PI * e.area / p),
+                    light: LightKind::Area,
                 }
             }
             Source::Point {
@@ -142,6 +145,7 @@ impl Sources {
             } => Emitted {
                 ray: Ray::new(position, square_to_uniform_sphere(a)),
                 flux: intensity * (4.0 * PI / p),
+                light: LightKind::Point,
             },
             Source::Environment { center, radius } => {
                 let env = view.env.as_ref()?;
@@ -156,12 +160,13 @@ impl Sources {
                 Emitted {
                     ray: Ray::new(origin, -w),
                     flux: l * (PI * radius * radius / (p * pdf)),
+                    light: LightKind::Environment,
                 }
             }
         };
         Some(Emitted {
             ray: emitted.ray.with_time(time),
-            flux: emitted.flux,
+            ..emitted
         })
     }
 }

@@ -63,6 +63,9 @@ impl Grid {
                 from: Vec3::ZERO,
                 flux: Vec3::ZERO,
                 primitive: 0,
+                bounces: 0,
+                refracted: false,
+                light: super::walk::LightKind::Area,
             },
         );
         self.index.clear();
@@ -141,6 +144,9 @@ mod tests {
                 from: Vec3::Y,
                 flux: Vec3::ONE,
                 primitive: 0,
+                bounces: 0,
+                refracted: false,
+                light: crate::photon::LightKind::Area,
             })
             .collect();
         let mut grid = Grid::new();

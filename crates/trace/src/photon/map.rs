@@ -100,13 +100,29 @@ impl PhotonMap {
         } else {
             shoot(&photon_tracer, &view, 0, count)
         };
+        let mut map = Self::from_photons(&photons, u64::from(count), radius);
+        map.stats = stats;
+        map
+    }
+
+    /// A map of `photons` (some of a map's, say) out of `shot` photons shot, for lookups
+    /// within `radius`.
+    ///
+    /// # Panics
+    /// If `radius` is not positive and finite.
+    #[must_use]
+    pub fn from_photons(photons: &[Photon], shot: u64, radius: f32) -> Self {
+        assert!(
+            radius > 0.0 && radius.is_finite(),
+            "the radius must be positive"
+        );
         let mut grid = Grid::new();
-        grid.build(&photons, 2.0 * radius);
+        grid.build(photons, 2.0 * radius);
         Self {
             grid,
-            shot: u64::from(count),
+            shot,
             radius,
-            stats,
+            stats: RenderStats::default(),
         }
     }
 

@@ -71,7 +71,7 @@ use crate::stats::RenderStats;
 use crate::view::{DistSettings, View};
 
 pub use map::PhotonMap;
-pub use walk::{Photon, Photons};
+pub use walk::{LightKind, Photon, Photons};
 
 use walk::Tracer;
 
@@ -91,7 +91,7 @@ const CHUNK: u32 = 4096;
 /// use strahl_trace::Sppm;
 ///
 /// let scene = strahl_scene::presets::cornell_box().with_resolution(8, 8).unwrap();
-/// let sppm = Sppm { photons: 2000, ..Sppm::default() }.with_passes(4);
+/// let sppm = Sppm { photons: Some(2000), ..Sppm::default() }.with_passes(4);
 /// let out = sppm.render(&scene, &PrimitiveList::new(scene.primitives().0));
 /// assert_eq!(out.passes.len(), 4);
 /// assert!(out.render.stats.photons.stored > 0 && out.render.image().mean().x > 0.0);
@@ -103,8 +103,9 @@ pub struct Sppm {
     /// cap are the path tracer's. The camera's film positions are the Sobol' sampler's
     /// whatever the pattern; tiles and adaptive supersampling are not used.
     pub base: PathTracer,
-    /// Photons shot per pass (M).
-    pub photons: u32,
+    /// Photons shot per pass (M); `None`: as many as the image has pixels (pbrt-v4's
+    /// default too).
+    pub photons: Option<u32>,
     /// The share α ∈ (0, 1) of a pass's photons each pixel keeps.
     pub alpha: f32,
     /// The initial radius r₁ in scene units; `None`: [`AUTO_RADIUS`] times the diagonal of
@@ -113,15 +114,22 @@ pub struct Sppm {
 }
 
 impl Default for Sppm {
-    /// The path tracer's defaults (16 passes), [`Sppm::PHOTONS`] photons per pass, α = 2/3,
-    /// the automatic radius.
+    /// The path tracer's defaults with 64 passes (pbrt-v4's default too), a photon per pixel
+    /// per pass, α = 2/3, the automatic radius ([`AUTO_RADIUS`]).
+    ///
+    /// Chosen by `cargo bench --bench photon -- settings` on the caustic scene (128², 16 384
+    /// pixels, 64 and 256 passes): ½ and 1 photon per pixel gave the same MSE × s within the
+    /// seeds' noise, ¼ and 2 more; the radius at 0.5, 0.75, 1.5 and 2 times the automatic
+    /// one more over the caustic (a small radius is noisy, a large one blurs it); α = 0.8
+    /// less over the whole image and more over the caustic.
     fn default() -> Self {
         Self {
             base: PathTracer::default(),
-            photons: Self::PHOTONS,
+            photons: None,
             alpha: 2.0 / 3.0,
             radius: None,
         }
+        .with_passes(64)
     }
 }
 
@@ -183,14 +191,19 @@ struct Pixel {
 }
 
 impl Sppm {
-    /// The default photons per pass.
-    pub const PHOTONS: u32 = 100_000;
-
     /// These settings with `passes` passes.
     #[must_use]
     pub fn with_passes(mut self, passes: u32) -> Self {
         self.base.base.base.samples_per_pixel = passes;
         self
+    }
+
+    /// The photons per pass for `scene`.
+    #[must_use]
+    pub fn photons_for(&self, scene: &Scene) -> u32 {
+        let cam = scene.camera();
+        self.photons
+            .unwrap_or_else(|| cam.width().saturating_mul(cam.height()))
     }
 
     /// The initial radius for `scene`.
@@ -205,7 +218,7 @@ impl Sppm {
     /// Renders `scene` through `geometry` (built over `scene.primitives()` in order).
     ///
     /// # Panics
-    /// If the passes (`samples_per_pixel`), `photons` or `light_samples` is 0, `alpha` is
+    /// If the passes (`samples_per_pixel`), the photons per pass or `light_samples` is 0, `alpha` is
     /// not in (0, 1), the radius is not positive and finite, or the roulette's settings are
     /// out of range (as for [`PathTracer::render`]).
     #[must_use]
@@ -238,7 +251,8 @@ impl Sppm {
         let whitted = &dist.base;
         let passes = whitted.samples_per_pixel;
         assert!(passes > 0, "SPPM needs at least one pass");
-        assert!(self.photons > 0, "SPPM needs at least one photon per pass");
+        let per_pass = self.photons_for(scene);
+        assert!(per_pass > 0, "SPPM needs at least one photon per pass");
         assert!(dist.light_samples > 0, "light_samples must be at least 1");
         assert!(
             self.alpha > 0.0 && self.alpha < 1.0,
@@ -310,7 +324,7 @@ impl Sppm {
             let (photons, shot) = if sources.is_empty() {
                 (Vec::new(), RenderStats::default())
             } else {
-                shoot(&tracer, &view, pass, self.photons)
+                shoot(&tracer, &view, pass, per_pass)
             };
             let (emitted, stored) = (shot.photons.emitted, shot.photons.stored);
             stats += shot;
@@ -361,7 +375,7 @@ impl Sppm {
             }
         }
         let done = log.len() as f64;
-        let shot = done * f64::from(self.photons);
+        let shot = done * f64::from(per_pass);
         let mut film = Film::new(width, height);
         for (j, px) in pixels.iter().enumerate() {
             if !px.mine || done == 0.0 {

@@ -15,6 +15,7 @@ use crate::whitted::Whitted;
 
 use super::emit::Sources;
 
+
 /// The seed's tag for photons' random numbers (photon i of pass p is sample 0 of "pixel"
 /// (i, p)).
 const PHOTON_TAG: u64 = 0x5048_4f54_4f4e;
@@ -30,6 +31,23 @@ pub struct Photon {
     pub flux: Vec3,
     /// The scene primitive it landed on (of [`Scene::primitives`](strahl_scene::Scene::primitives)).
     pub primitive: u32,
+    /// The bounces before it landed (0: straight from its light).
+    pub bounces: u32,
+    /// Whether one of them was a refraction.
+    pub refracted: bool,
+    /// The kind of light it came from.
+    pub light: LightKind,
+}
+
+/// The kind of light a photon came from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+pub enum LightKind {
+    /// An emitting surface.
+    Area,
+    /// A point light.
+    Point,
+    /// The environment.
+    Environment,
 }
 
 /// Which photons are stored: at surfaces with a local model (ρ or kₛ), whose light the
@@ -46,6 +64,10 @@ pub enum Photons {
     /// glossy bounces only, at least one (L S⁺ D paths); the walk ends where the local model
     /// scatters it.
     Caustic,
+    /// At the first such surface, straight from the light or after mirror, glass and glossy
+    /// bounces (L S* D paths); the walk ends there. Radiosity + ray tracing takes from these
+    /// the light its patches cannot see (point lights, the environment, caustics).
+    First,
 }
 
 /// What photon tracing needs besides the view.
@@ -80,9 +102,10 @@ impl Tracer<'_> {
         let mut ray = emitted.ray;
         let mut scratch = RenderStats::default();
         let mut specular_only = true;
+        let mut through_glass = false;
         for depth in 0.. {
             // A caustic photon's path ends where the local model scattered it.
-            if self.keep == Photons::Caustic && !specular_only {
+            if matches!(self.keep, Photons::Caustic | Photons::First) && !specular_only {
                 break;
             }
             stats.rays.photon += 1;
@@ -115,6 +138,7 @@ impl Tracer<'_> {
                 Photons::All => true,
                 Photons::Indirect => depth > 0,
                 Photons::Caustic => depth > 0 && specular_only,
+                Photons::First => specular_only,
             };
             if local && store {
                 out.push(Photon {
@@ -122,6 +146,9 @@ impl Tracer<'_> {
                     from: -d,
                     flux: emitted.flux * walk.throughput,
                     primitive: hit.primitive,
+                    bounces: depth,
+                    refracted: through_glass,
+                    light: emitted.light,
                 });
                 stats.photons.stored += 1;
             }
@@ -151,6 +178,7 @@ impl Tracer<'_> {
                 mis: Mis::default(),
                 env_samples: 0,
             };
+            let before = scratch.rays.refraction;
             match bounce::next(
                 &v,
                 choice,
@@ -162,6 +190,7 @@ impl Tracer<'_> {
                 Ok(next) => ray = next,
                 Err(_) => break,
             }
+            through_glass |= scratch.rays.refraction > before;
             // The local model's lobe leaves a bounce record; mirror and glass do not.
             specular_only &= walk.bounce.is_none();
         }
