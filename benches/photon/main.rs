@@ -98,10 +98,7 @@ pub(crate) fn reference(scene: &Scene, geometry: &dyn Intersect) -> Option<Refer
         strahl::io::image::read_exr(format!("{peers}/caustic_ref_ab.exr")),
         strahl::io::image::read_exr(format!("{peers}/caustic_ref_cd.exr")),
     ) {
-        (Ok(a), Ok(b)) => (
-            mse(&a, &b, &light) / 4.0,
-            mse(&a, &b, &outside) / 4.0,
-        ),
+        (Ok(a), Ok(b)) => (mse(&a, &b, &light) / 4.0, mse(&a, &b, &outside) / 4.0),
         _ => (0.0, 0.0),
     };
     Some(Reference {
@@ -142,7 +139,12 @@ enum Renderer {
 }
 
 impl Renderer {
-    const ALL: [Self; 4] = [Self::Photon, Self::Path, Self::RadiosityTrace, Self::Mitsuba];
+    const ALL: [Self; 4] = [
+        Self::Photon,
+        Self::Path,
+        Self::RadiosityTrace,
+        Self::Mitsuba,
+    ];
 
     fn name(self) -> &'static str {
         match self {

@@ -89,9 +89,7 @@ pub(crate) fn breakdown() {
             .build()
             .expect("a pool");
         let runs: Vec<Vec<Pass>> = (0..3)
-            .map(|_| {
-                pool.install(|| photon(passes, 0).render(&scene, &geometry).passes)
-            })
+            .map(|_| pool.install(|| photon(passes, 0).render(&scene, &geometry).passes))
             .collect();
         let per = |f: fn(&Pass) -> f64| {
             median(

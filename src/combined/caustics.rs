@@ -125,7 +125,7 @@ pub(crate) fn without_glass(scene: &Scene) -> Result<Option<Scene>, RadiosityErr
 }
 
 /// The irradiance the photons bring each patch they land on (found along the direction each
-/// came from, among `patches`, built over `mesh.primitives()`).
+/// came from, among `patches`, built over `mesh.primitives()`), on its front side.
 pub(crate) fn received(mesh: &PatchMesh, patches: &Accelerator, map: &PhotonMap) -> Vec<Vec3> {
     let (_, owner) = mesh.triangles();
     let extent = mesh
@@ -139,7 +139,11 @@ pub(crate) fn received(mesh: &PatchMesh, patches: &Accelerator, map: &PhotonMap)
     for p in map.photons().iter().filter(|p| for_radiosity(p)) {
         let ray = Ray::new(p.point + reach * p.from, -p.from).with_range(0.0, 2.0 * reach);
         if let Some(hit) = patches.intersect(&ray) {
-            h[owner[hit.primitive as usize] as usize] += p.flux;
+            // Patches receive on their front side only (they are one-sided).
+            let i = owner[hit.primitive as usize] as usize;
+            if mesh.patches[i].normal.dot(p.from) > 0.0 {
+                h[i] += p.flux;
+            }
         }
     }
     let shot = map.shot().max(1) as f32;
@@ -164,7 +168,12 @@ impl<'a> WithCaustics<'a> {
     /// The caustic photons of `map` (at least one bounce) over `indirect`.
     pub(crate) fn new(indirect: &'a IndirectLight, map: Option<&PhotonMap>) -> Self {
         let caustics = map.map(|m| {
-            let photons: Vec<Photon> = m.photons().iter().filter(|p| p.bounces > 0).copied().collect();
+            let photons: Vec<Photon> = m
+                .photons()
+                .iter()
+                .filter(|p| p.bounces > 0)
+                .copied()
+                .collect();
             PhotonMap::from_photons(&photons, m.shot(), m.radius())
         });
         Self { indirect, caustics }

@@ -435,7 +435,13 @@ impl RenderArgs {
                     .base
                     .samples_per_pixel
             }
-            Pipeline::Photon => strahl::trace::Sppm::default().base.base.base.samples_per_pixel,
+            Pipeline::Photon => {
+                strahl::trace::Sppm::default()
+                    .base
+                    .base
+                    .base
+                    .samples_per_pixel
+            }
             _ => 1,
         })
     }

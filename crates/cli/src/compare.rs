@@ -81,11 +81,15 @@ fn tracer(spp: u32) -> Distributed {
 
 /// Radiosity + ray tracing with these settings.
 fn combined(radiosity: Radiosity, tracer: Distributed, scene: &Scene) -> Result<Image, Failure> {
-    Ok(RadiosityTrace { radiosity, tracer, ..RadiosityTrace::default() }
-        .render(scene)?
-        .render
-        .film
-        .to_image())
+    Ok(RadiosityTrace {
+        radiosity,
+        tracer,
+        ..RadiosityTrace::default()
+    }
+    .render(scene)?
+    .render
+    .film
+    .to_image())
 }
 
 fn render(run: Run, scene: &Scene) -> Result<Image, Failure> {

@@ -1,5 +1,5 @@
 //! `strahl render --part K/N` and `strahl merge`, end to end: for Whitted, distributed,
-//! radiosity + ray tracing and path tracing, N = 1, 2, 3, 7 and 16 parts, split by samples and by tiles, run
+//! radiosity + ray tracing, path tracing and photon mapping, N = 1, 2, 3, 7 and 16 parts, split by samples and by tiles, run
 //! as separate processes (in parallel) and merged in a shuffled order, give an EXR equal byte
 //! for byte to the single-process render; and every bad set of parts is refused in one line
 //! naming the file.
@@ -17,6 +17,7 @@ fn settings(pipeline: &str) -> Vec<&'static str> {
         "whitted" => v.extend(["--pipeline", "whitted", "--pattern", "jitter"]),
         "distributed" => v.extend(["--pipeline", "distributed"]),
         "path" => v.extend(["--pipeline", "path", "--fresnel"]),
+        "photon" => v.extend(["--pipeline", "photon", "--fresnel", "--photons", "500"]),
         _ => v.extend(["--pipeline", "radiosity-trace", "--patches", "150"]),
     }
     v
@@ -61,7 +62,13 @@ fn render_parts(d: &Path, pipeline: &str, split: &str, n: u32) -> Vec<String> {
 #[test]
 fn merged_parts_equal_the_single_process_render_byte_for_byte() {
     let d = dir("parts-exact");
-    for pipeline in ["whitted", "distributed", "radiosity-trace", "path"] {
+    for pipeline in [
+        "whitted",
+        "distributed",
+        "radiosity-trace",
+        "path",
+        "photon",
+    ] {
         let whole = format!("{pipeline}.exr");
         ok(
             &d,

@@ -15,7 +15,6 @@ use crate::whitted::Whitted;
 
 use super::emit::Sources;
 
-
 /// The seed's tag for photons' random numbers (photon i of pass p is sample 0 of "pixel"
 /// (i, p)).
 const PHOTON_TAG: u64 = 0x5048_4f54_4f4e;
