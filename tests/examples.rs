@@ -35,6 +35,8 @@ fn every_example_writes_its_png() {
         ("distributed", &[]),
         ("radiosity_raytrace", &["150"]),
         ("path_tracing", &["8"]),
+        ("photon_mapping", &["4"]),
+        ("caustics", &["4"]),
         ("textured_model", &[]),
     ] {
         let png = dir.join(format!("{name}.png"));
@@ -51,8 +53,9 @@ fn every_example_writes_its_png() {
         );
         let bytes = std::fs::read(&png).unwrap_or_else(|e| panic!("{name}: {e}"));
         assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{name}");
+        // The height (the caustics example is five panels wide).
         assert_eq!(
-            u32::from_be_bytes(bytes[16..20].try_into().unwrap()),
+            u32::from_be_bytes(bytes[20..24].try_into().unwrap()),
             24,
             "{name}"
         );

@@ -14,7 +14,8 @@
 //!   `radiosity-trace` (each its defaults, with Fresnel glass) and Mitsuba (`path`,
 //!   `max_depth` −1, 2 threads, warmed up) in turn, `PHOTON_BENCH_ROUNDS` rounds (3):
 //!   median seconds, mean MSE, MSE × s and R = (MSE·t) / Mitsuba's at the same spp and at
-//!   256 spp, the caustic region's mean against the reference's. CSV:
+//!   256 spp, the whole image's MAE / mean, the caustic region's mean against the
+//!   reference's. CSV:
 //!   `target/bench/photon_caustic.csv` (`tools/bench/plot_photon.py` plots it).
 //! - `rate`: photon mapping's MSE against passes, 4 to 1024, three seeds: the slope of
 //!   log MSE against log N (SPPM: −2/3 for α = 2/3). CSV: `target/bench/photon_rate.csv`.
@@ -38,7 +39,7 @@ use std::time::Instant;
 use strahl::combined::RadiosityTrace;
 use strahl::geometry::Intersect;
 use strahl::glam::{Vec2, Vec3};
-use strahl::scene::{Image, Scene};
+use strahl::scene::{Comparison, Image, Scene};
 use strahl::trace::{PathTracer, Sppm};
 
 pub(crate) use measure::{env_list, median, mse, write_csv};
@@ -205,8 +206,8 @@ fn caustic() {
          182 pixels; {} rayon threads; {}, max_depth −1; {rounds} interleaved rounds, median \
          seconds, MSE averaged over the rounds; R = MSE·t / Mitsuba's at the same spp, R₂₅₆ \
          / Mitsuba's at 256 spp; region mean / reference's\n\n\
-         | spp | renderer | seconds | MSE whole | R whole | R₂₅₆ whole | MSE caustic | R caustic | R₂₅₆ caustic | region mean |\n\
-         | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
+         | spp | renderer | seconds | MSE whole | MAE / mean whole | R whole | R₂₅₆ whole | MSE caustic | R caustic | R₂₅₆ caustic | region mean |\n\
+         | ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
         machine::describe(),
         reference.noise.0,
         reference.noise.1,
@@ -214,19 +215,25 @@ fn caustic() {
         mitsuba.banner,
     );
     let mut csv = String::from(
-        "spp,renderer,seconds,mse_whole,mse_caustic,r_whole,r_caustic,r256_whole,r256_caustic,region_mean\n",
+        "spp,renderer,seconds,mse_whole,mae_whole,mse_caustic,r_whole,r_caustic,r256_whole,r256_caustic,region_mean\n",
     );
     let mut rows = Vec::new();
     for spp in env_list("PHOTON_BENCH_SPP", &[16, 64, 256, 1024]) {
         let n = Renderer::ALL.len();
         let mut secs = vec![Vec::new(); n];
         let (mut whole, mut caustic, mut region) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        let mut mae = vec![0.0; n];
         for round in 0..rounds {
             for (i, r) in Renderer::ALL.into_iter().enumerate() {
                 let (image, t) = render(r, &scene, &geometry, spp, u64::from(round), &mut mitsuba);
                 secs[i].push(t);
                 let k = f64::from(rounds);
                 whole[i] += mse(&image, &reference.image, &reference.light) / k;
+                mae[i] += Comparison::new(&image, &reference.image)
+                    .and_then(|c| c.excluding(&reference.light))
+                    .expect("same size")
+                    .mae_relative_to_mean()
+                    / k;
                 caustic[i] += mse(&image, &reference.image, &reference.outside) / k;
                 region[i] += mean(&image, &reference.outside) / ref_region / k;
             }
@@ -236,7 +243,7 @@ fn caustic() {
             whole[i] = (whole[i] - reference.noise.0).max(0.0);
             caustic[i] = (caustic[i] - reference.noise.1).max(0.0);
         }
-        rows.push((spp, t, whole, caustic, region));
+        rows.push((spp, t, whole, caustic, region, mae));
         eprintln!("caustic section: {spp} spp done");
     }
     // Mitsuba at 256 spp, the goals' yardstick (the 256 row, or the nearest).
@@ -245,27 +252,29 @@ fn caustic() {
         .min_by_key(|r| r.0.abs_diff(256))
         .map(|r| (r.1[3] * r.2[3], r.1[3] * r.3[3]))
         .expect("a row");
-    for (spp, t, whole, caustic, region) in &rows {
+    for (spp, t, whole, caustic, region, mae) in &rows {
         let mine = (t[3] * whole[3], t[3] * caustic[3]);
         for (i, r) in Renderer::ALL.into_iter().enumerate() {
             let (w, c) = (whole[i] * t[i], caustic[i] * t[i]);
             let (rw, rc, yw, yc) = (w / mine.0, c / mine.1, w / yard.0, c / yard.1);
             writeln!(
                 md,
-                "| {spp} | {} | {:.3} | {:.3e} | {rw:.2} | {yw:.2} | {:.3e} | {rc:.2} | {yc:.2} | {:.4} |",
+                "| {spp} | {} | {:.3} | {:.3e} | {:.2} % | {rw:.2} | {yw:.2} | {:.3e} | {rc:.2} | {yc:.2} | {:.4} |",
                 r.name(),
                 t[i],
                 whole[i],
+                100.0 * mae[i],
                 caustic[i],
                 region[i]
             )
             .expect("a String");
             writeln!(
                 csv,
-                "{spp},{},{:.6},{:.6e},{:.6e},{rw:.4},{rc:.4},{yw:.4},{yc:.4},{:.6}",
+                "{spp},{},{:.6},{:.6e},{:.6e},{:.6e},{rw:.4},{rc:.4},{yw:.4},{yc:.4},{:.6}",
                 r.name(),
                 t[i],
                 whole[i],
+                mae[i],
                 caustic[i],
                 region[i]
             )

@@ -133,32 +133,37 @@ pub(crate) fn settings() {
          | ---: | ---: | ---: | ---: | ---: | ---: | ---: |\n",
         machine::describe()
     );
+    // One setting varied at a time from the defaults (a photon per pixel, the automatic
+    // radius, α = 2/3).
+    let mut configs: Vec<(u32, f32, f32)> = [pixels / 4, pixels / 2, 2 * pixels]
+        .into_iter()
+        .map(|m| (m, auto, 2.0 / 3.0))
+        .collect();
+    configs.extend([0.5, 0.75, 1.5, 2.0].map(|k| (pixels, k * auto, 2.0 / 3.0)));
+    configs.extend([0.5, 0.8].map(|a| (pixels, auto, a)));
+    configs.insert(0, (pixels, auto, 2.0 / 3.0));
     for passes in env_list("PHOTON_BENCH_SETTINGS_PASSES", &[64, 256]) {
-        for photons in [pixels / 4, pixels / 2, pixels, 2 * pixels] {
-            for radius in [0.5 * auto, 0.75 * auto, auto, 1.5 * auto, 2.0 * auto] {
-                for alpha in [2.0 / 3.0, 0.8] {
-                    let (mut w, mut c, mut t) = (0.0, 0.0, 0.0);
-                    for seed in 0..2 {
-                        let mut s = photon(passes, seed);
-                        s.photons = Some(photons);
-                        s.radius = Some(radius);
-                        s.alpha = alpha;
-                        let start = Instant::now();
-                        let image = s.render(&scene, &geometry).render.image();
-                        t += start.elapsed().as_secs_f64() / 2.0;
-                        w += mse(&image, &reference.image, &reference.light) / 2.0;
-                        c += mse(&image, &reference.image, &reference.outside) / 2.0;
-                    }
-                    let (w, c) = (w - reference.noise.0, c - reference.noise.1);
-                    writeln!(
-                        md,
-                        "| {passes} | {photons} | {radius:.2} | {alpha:.3} | {t:.3} | {:.3e} | {:.3e} |",
-                        w * t,
-                        c * t
-                    )
-                    .expect("a String");
-                }
+        for &(photons, radius, alpha) in &configs {
+            let (mut w, mut c, mut t) = (0.0, 0.0, 0.0);
+            for seed in 0..2 {
+                let mut s = photon(passes, seed);
+                s.photons = Some(photons);
+                s.radius = Some(radius);
+                s.alpha = alpha;
+                let start = Instant::now();
+                let image = s.render(&scene, &geometry).render.image();
+                t += start.elapsed().as_secs_f64() / 2.0;
+                w += mse(&image, &reference.image, &reference.light) / 2.0;
+                c += mse(&image, &reference.image, &reference.outside) / 2.0;
             }
+            let (w, c) = (w - reference.noise.0, c - reference.noise.1);
+            writeln!(
+                md,
+                "| {passes} | {photons} | {radius:.2} | {alpha:.3} | {t:.3} | {:.3e} | {:.3e} |",
+                w * t,
+                c * t
+            )
+            .expect("a String");
         }
     }
     println!("{md}");

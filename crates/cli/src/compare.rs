@@ -16,7 +16,7 @@ use strahl::radiosity::{Hierarchical, Meshing, Radiosity, display};
 use strahl::raster::{Pipeline as Raster, Shading};
 use strahl::sampling::{Pattern, PixelPattern};
 use strahl::scene::{Comparison, Image, Scene};
-use strahl::trace::{Distributed, PathTracer, Whitted};
+use strahl::trace::{Distributed, PathTracer, Sppm, Whitted};
 
 use crate::args::CompareArgs;
 use crate::{Failure, create_parent, load_scene, write_text};
@@ -33,6 +33,8 @@ enum Run {
     /// Hierarchical radiosity (its defaults) + ray tracing at this many spp.
     Hierarchical(u32),
     Path(u32),
+    /// Photon mapping (its defaults) at this many passes.
+    Photon(u32),
 }
 
 impl Run {
@@ -46,6 +48,7 @@ impl Run {
             Self::RadiosityTrace(..) => "radiosity-trace",
             Self::Hierarchical(_) => "hierarchical-trace",
             Self::Path(_) => "path",
+            Self::Photon(_) => "photon",
         }
     }
 
@@ -57,6 +60,7 @@ impl Run {
             | Self::Distributed(s)
             | Self::Path(s) => format!("{s} spp"),
             Self::Hierarchical(s) => format!("hierarchical radiosity, {s} spp"),
+            Self::Photon(n) => format!("{n} passes"),
             Self::Radiosity(p) => format!("{p} patches"),
             Self::RadiosityTrace(p, s) => format!("{p} patches, {s} spp"),
         }
@@ -165,6 +169,11 @@ fn render(run: Run, scene: &Scene) -> Result<Image, Failure> {
             p.base.base.samples_per_pixel = spp;
             p.render(scene, &strahl::geometry_of(scene)).film.to_image()
         }
+        Run::Photon(passes) => Sppm::default()
+            .with_passes(passes)
+            .render(scene, &strahl::geometry_of(scene))
+            .render
+            .image(),
     })
 }
 
@@ -224,6 +233,7 @@ fn svg(rows: &[(Run, f64, f64)]) -> String {
     }
     let colours = [
         "#1b9e77", "#d95f02", "#7570b3", "#e7298a", "#66a61e", "#e6ab02", "#a6761d", "#222222",
+        "#1f78b4",
     ];
     let mut names: Vec<&str> = rows.iter().map(|r| r.0.pipeline()).collect();
     names.dedup();
@@ -299,6 +309,7 @@ pub(crate) fn run(a: &CompareArgs) -> Result<(), Failure> {
             Run::Radiosity(100),
             Run::RadiosityTrace(100, 2),
             Run::Path(2),
+            Run::Photon(2),
         ]
     } else {
         let mut v = Vec::new();
@@ -325,6 +336,9 @@ pub(crate) fn run(a: &CompareArgs) -> Result<(), Failure> {
         }
         for s in [4, 16, 64, 256, 1024] {
             v.push(Run::Path(s));
+        }
+        for n in [4, 16, 64, 256] {
+            v.push(Run::Photon(n));
         }
         v
     };

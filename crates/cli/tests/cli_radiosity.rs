@@ -151,7 +151,7 @@ fn compare_writes_table_and_plot() {
     let d = dir("compare");
     ok(&d, &["compare", "--quick", "--size", "24", "--out", "cmp"]);
     let csv = std::fs::read_to_string(d.join("cmp/compare.csv")).unwrap();
-    assert_eq!(csv.lines().count(), 1 + 7, "{csv}");
+    assert_eq!(csv.lines().count(), 1 + 8, "{csv}");
     for p in [
         "gouraud",
         "phong",
@@ -160,6 +160,7 @@ fn compare_writes_table_and_plot() {
         "radiosity",
         "radiosity-trace",
         "path",
+        "photon",
     ] {
         assert!(
             csv.lines().any(|l| l.starts_with(&format!("{p},"))),
@@ -169,7 +170,7 @@ fn compare_writes_table_and_plot() {
     let md = std::fs::read_to_string(d.join("cmp/compare.md")).unwrap();
     assert!(md.contains("| pipeline | setting | time s | MAE / mean | RMSE |"));
     let svg = std::fs::read_to_string(d.join("cmp/compare.svg")).unwrap();
-    assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() == 7);
+    assert!(svg.starts_with("<svg") && svg.matches("<polyline").count() == 8);
 }
 
 /// Radiosity knows only emitting surfaces: a scene lit by a point light renders black by

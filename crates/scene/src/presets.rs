@@ -78,6 +78,37 @@ pub fn cornell_box_spheres() -> Scene {
         .expect("the preset is valid")
 }
 
+/// The caustic scene: the Cornell box without its blocks and a clear glass sphere (no
+/// absorption, η = 1.5; render with Fresnel weighting) of radius 100 resting on the floor at
+/// (278, 100, 240), under the light, at 128 × 128. Light through the sphere focuses on the
+/// floor around its foot: a caustic. The same as `tests/scenes/cornell-box/scene-caustic.toml`.
+///
+/// ```
+/// let scene = strahl_scene::presets::caustic_box();
+/// assert!(scene.object("glass").is_some() && scene.object("short_block").is_none());
+/// assert_eq!(scene.camera().width(), 128);
+/// ```
+#[must_use]
+pub fn caustic_box() -> Scene {
+    let c = cornell_box();
+    let camera = c.camera().with_resolution(128, 128);
+    c.to_builder()
+        .camera(camera)
+        .retain_objects(|o| !o.name.ends_with("_block"))
+        .material(
+            "glass",
+            Material::default().with_transmission(Vec3::ONE, 1.5),
+        )
+        .object(ObjectDesc::sphere(
+            "glass",
+            Vec3::new(278.0, 100.0, 240.0),
+            100.0,
+            "glass",
+        ))
+        .build()
+        .expect("the preset is valid")
+}
+
 /// The parallelogram `p0, p0 + e0, p0 + e0 + e1, p0 + e1` as two triangles, normal `e0 × e1`.
 fn quad(p0: Vec3, e0: Vec3, e1: Vec3) -> Mesh {
     Mesh::new(

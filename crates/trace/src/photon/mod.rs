@@ -43,7 +43,7 @@
 //! photons of a pass are stored in order of i, the grid is a counting sort of them, and each
 //! pixel sums its photons in the grid's order, so images are bit-identical for any thread
 //! count. Pixels share nothing but the photons, so a render split into parts by pixels or
-//! tiles ([`Part`](strahl_scene::Part)) is exact: each part traces every photon and
+//! tiles ([`Part`]) is exact: each part traces every photon and
 //! gathers at its own pixels; split by samples, pixel j goes to part j mod K (the passes
 //! of one pixel form a chain and cannot be split). Memory: the pixels' state and one pass's
 //! photons, nothing that grows with the passes.
