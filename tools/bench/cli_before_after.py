@@ -12,6 +12,7 @@ import json, os, statistics, subprocess, sys, tempfile
 CASES = [("distributed", ["--pipeline", "distributed"]),
          ("distributed, 4 light samples", ["--pipeline", "distributed", "--light-samples", "4"]),
          ("radiosity-trace", ["--pipeline", "radiosity-trace", "--spp", "4"]),
+         ("path", ["--pipeline", "path", "--spp", "4"]),
          ("whitted", ["--pipeline", "whitted", "--spp", "16"]),
          ("phong", ["--pipeline", "phong", "--spp", "16"]),
          ("gouraud", ["--pipeline", "gouraud", "--spp", "16"])]

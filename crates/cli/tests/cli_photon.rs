@@ -77,7 +77,7 @@ fn photon_exr_is_the_library_render_and_counts_its_photons() {
     let st = out.render.stats;
     assert_eq!(j["photons"]["emitted"].as_u64(), Some(st.photons.emitted));
     assert_eq!(j["photons"]["stored"].as_u64(), Some(st.photons.stored));
-    assert!(st.photons.stored > 0 && st.photons.gathered > 0 && st.rays.photon > 0);
+    assert!(st.photons.stored > 0 && st.photons.gathered > 0 && st.photons.rays > 0);
     let r0 = passes[0]["mean_radius"].as_f64().unwrap();
     let r2 = passes[2]["mean_radius"].as_f64().unwrap();
     assert!(r2 < r0 && r0 <= 20.0, "{r0} {r2}");

@@ -178,7 +178,7 @@ impl Whitted {
         let choice = shares.and_then(|(kr, kt, ..)| Choice::new(&material, kr, kt));
         // Photon mapping's camera paths do not continue from the local model: its direct
         // light takes its own BRDF samples.
-        let sppm = cx.visible.is_some();
+        let sppm = PATH && cx.visible.is_some();
         let continuation = choice
             .filter(|c| !sppm && c.local > 0.0 && depth < self.max_depth)
             .map(|c| c.local);

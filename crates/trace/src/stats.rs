@@ -19,13 +19,13 @@ pub struct RayCounts {
     /// The path tracer's bounces sampled from the local model's BRDF (its diffuse and Phong
     /// lobes): the rays that carry indirect light from diffuse and glossy surfaces.
     pub indirect: u64,
-    /// Photon mapping: the photons' rays, from the lights and at every bounce.
-    pub photon: u64,
 }
 
 /// Photon mapping's photons (see [`crate::photon`]).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub struct PhotonCounts {
+    /// The photons' rays, from the lights and at every bounce.
+    pub rays: u64,
     /// Photons that left a light (the density estimate's N_e counts every photon shot,
     /// these and those whose sample carried nothing).
     pub emitted: u64,
@@ -150,8 +150,6 @@ pub struct RenderStats {
     /// after the eye ray (the last bin: [`PATH_LENGTH_BINS`] − 1 or more); all zero for the
     /// other tracers.
     pub path_lengths: [u64; PATH_LENGTH_BINS],
-    /// Photon mapping: photons emitted, stored and gathered; zero for the other tracers.
-    pub photons: PhotonCounts,
     /// Wall-clock seconds of the render.
     pub wall_seconds: f64,
     /// Set when the scene has no light the tracer can use ([`Scene::unlit`]): the image is
@@ -159,6 +157,9 @@ pub struct RenderStats {
     ///
     /// [`Scene::unlit`]: strahl_scene::Scene::unlit
     pub unlit: Option<Unlit>,
+    /// Photon mapping: photon rays, photons emitted, stored and gathered; zero for the other
+    /// tracers.
+    pub photons: PhotonCounts,
 }
 
 impl AddAssign for RenderStats {
@@ -168,7 +169,7 @@ impl AddAssign for RenderStats {
         self.rays.reflection += o.rays.reflection;
         self.rays.refraction += o.rays.refraction;
         self.rays.indirect += o.rays.indirect;
-        self.rays.photon += o.rays.photon;
+        self.photons.rays += o.photons.rays;
         self.photons.emitted += o.photons.emitted;
         self.photons.stored += o.photons.stored;
         self.photons.gathered += o.photons.gathered;
@@ -196,7 +197,7 @@ impl RenderStats {
             + self.rays.reflection
             + self.rays.refraction
             + self.rays.indirect
-            + self.rays.photon
+            + self.photons.rays
     }
 
     /// The paths traced by the path tracer (the sum of [`RenderStats::path_lengths`]).
@@ -250,7 +251,7 @@ impl RenderStats {
             self.rays.reflection,
             self.rays.refraction,
             self.rays.indirect,
-            self.rays.photon,
+            self.photons.rays,
             self.total_rays(),
             self.stops.no_hit,
             self.stops.max_depth,

@@ -128,6 +128,7 @@ pub(crate) struct Prepared {
 pub(crate) const BILINEAR_AREA_MAX_SOLID_ANGLE: f32 = 1.0;
 
 /// The mean of the channels.
+#[inline]
 pub(crate) fn mean(c: Vec3) -> f32 {
     (c.x + c.y + c.z) / 3.0
 }

@@ -109,7 +109,7 @@ impl EnvLight {
     }
 
     /// A direction for the light samples' numbers `u`, or `None` for a uniform environment.
-    fn sample(&self, u: Vec2) -> Option<Vec3> {
+    pub(crate) fn sample(&self, u: Vec2) -> Option<Vec3> {
         let [w, h] = self.size?;
         if u.x < UNIFORM_SHARE {
             return Some(square_to_uniform_sphere(Vec2::new(
@@ -126,7 +126,7 @@ impl EnvLight {
     }
 
     /// The light samples' density of the unit direction `d` (per steradian).
-    fn pdf(&self, d: Vec3) -> f32 {
+    pub(crate) fn pdf(&self, d: Vec3) -> f32 {
         let Some([w, h]) = self.size else {
             return 0.0;
         };
@@ -140,16 +140,6 @@ impl EnvLight {
             0.0
         };
         (1.0 - UNIFORM_SHARE) * image + UNIFORM_SHARE / (4.0 * PI)
-    }
-
-    /// A direction toward the environment for the 2-D number `u`, with its solid-angle
-    /// density: the image's importance (mixed with the uniform share) for a map, uniform over
-    /// the sphere for a constant environment (photon mapping's emission).
-    pub(crate) fn sample_direction(&self, u: Vec2) -> (Vec3, f32) {
-        match self.sample(u) {
-            Some(d) => (d, self.pdf(d)),
-            None => (square_to_uniform_sphere(u), 1.0 / (4.0 * PI)),
-        }
     }
 
     /// The environment's direct light at `s`: K light samples and K BRDF samples weighted by

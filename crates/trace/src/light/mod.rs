@@ -24,6 +24,7 @@ use tree::LightTree;
 pub(crate) use tree::Weights;
 
 /// Whether `x` is positive (false for NaN).
+#[inline]
 pub(crate) fn positive(x: f32) -> bool {
     x > 0.0
 }

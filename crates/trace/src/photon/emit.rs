@@ -149,7 +149,12 @@ impl Sources {
             },
             Source::Environment { center, radius } => {
                 let env = view.env.as_ref()?;
-                let (w, pdf) = env.sample_direction(a);
+                // The image's importance (mixed with the uniform share) for a map, uniform
+                // over the sphere for a constant environment.
+                let (w, pdf) = match env.sample(a) {
+                    Some(d) => (d, env.pdf(d)),
+                    None => (square_to_uniform_sphere(a), 1.0 / (4.0 * PI)),
+                };
                 if !positive(pdf) {
                     return None;
                 }

@@ -107,7 +107,7 @@ impl Tracer<'_> {
             if matches!(self.keep, Photons::Caustic | Photons::First) && !specular_only {
                 break;
             }
-            stats.rays.photon += 1;
+            stats.photons.rays += 1;
             let Some(hit) = geometry.intersect(&ray) else {
                 break;
             };
