@@ -5,6 +5,9 @@ use std::path::PathBuf;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use strahl::sampling::Pattern;
 
+pub(crate) use crate::values::{Pixel, Shutter};
+use crate::values::{finite, non_negative, open_unit, part, pixel, positive, shutter};
+
 /// The largest `--spp` (and the most samples adaptive supersampling may take, 4^8 + …).
 pub(crate) const MAX_SPP: u32 = 1 << 16;
 /// The deepest `--max-depth`: the recursion runs on the stack of the rendering threads.
@@ -141,96 +144,6 @@ impl Pipeline {
             self,
             Self::Whitted | Self::Distributed | Self::Path | Self::Photon
         )
-    }
-}
-
-/// A pixel given as `X,Y`.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub(crate) struct Pixel {
-    pub(crate) x: u32,
-    pub(crate) y: u32,
-}
-
-fn pixel(s: &str) -> Result<Pixel, String> {
-    let (x, y) = s
-        .split_once(',')
-        .ok_or_else(|| format!("`{s}` is not a pixel X,Y"))?;
-    let n = |v: &str| {
-        v.trim()
-            .parse::<u32>()
-            .map_err(|e| format!("`{s}` is not a pixel X,Y: {e}"))
-    };
-    Ok(Pixel { x: n(x)?, y: n(y)? })
-}
-
-/// `K/N` with 0 ≤ K < N ≤ 2²⁰.
-fn part(s: &str) -> Result<(u32, u32), String> {
-    let bad = || format!("`{s}`: expected K/N with 0 ≤ K < N ≤ 1048576, e.g. 0/4");
-    let (k, n) = s.split_once('/').ok_or_else(bad)?;
-    let (k, n): (u32, u32) = (
-        k.trim().parse().map_err(|_| bad())?,
-        n.trim().parse().map_err(|_| bad())?,
-    );
-    if k < n && n <= 1 << 20 {
-        Ok((k, n))
-    } else {
-        Err(bad())
-    }
-}
-
-fn finite(s: &str) -> Result<f32, String> {
-    let v: f32 = s.parse().map_err(|e| format!("`{s}`: {e}"))?;
-    if v.is_finite() {
-        Ok(v)
-    } else {
-        Err(format!("`{s}` is not a finite number"))
-    }
-}
-
-fn non_negative(s: &str) -> Result<f32, String> {
-    let v = finite(s)?;
-    if v >= 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("`{s}` is negative"))
-    }
-}
-
-fn open_unit(s: &str) -> Result<f32, String> {
-    let v = finite(s)?;
-    if v > 0.0 && v < 1.0 {
-        Ok(v)
-    } else {
-        Err(format!("`{s}` is not in (0, 1)"))
-    }
-}
-
-fn positive(s: &str) -> Result<f32, String> {
-    let v = finite(s)?;
-    if v > 0.0 {
-        Ok(v)
-    } else {
-        Err(format!("`{s}` is not positive"))
-    }
-}
-
-/// A shutter interval given as `OPEN,CLOSE`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(crate) struct Shutter {
-    pub(crate) open: f32,
-    pub(crate) close: f32,
-}
-
-fn shutter(s: &str) -> Result<Shutter, String> {
-    let (open, close) = s
-        .split_once(',')
-        .ok_or_else(|| format!("`{s}` is not a shutter interval OPEN,CLOSE"))?;
-    let n = |v: &str| finite(v.trim()).map_err(|e| format!("`{s}` is not OPEN,CLOSE: {e}"));
-    let (open, close) = (n(open)?, n(close)?);
-    if open <= close {
-        Ok(Shutter { open, close })
-    } else {
-        Err(format!("`{s}`: the shutter opens after it closes"))
     }
 }
 
@@ -583,36 +496,5 @@ mod tests {
     #[test]
     fn the_command_line_is_consistent() {
         Cli::command().debug_assert();
-    }
-
-    #[test]
-    fn pixels_parse() {
-        assert_eq!(pixel("8,9"), Ok(Pixel { x: 8, y: 9 }));
-        assert_eq!(pixel(" 8 , 9"), Ok(Pixel { x: 8, y: 9 }));
-        assert!(pixel("8").is_err());
-        assert!(pixel("8,-1").is_err());
-        assert!(pixel("a,b").is_err());
-    }
-
-    #[test]
-    fn numbers_must_be_finite() {
-        assert!(finite("nan").is_err());
-        assert!(finite("inf").is_err());
-        assert!(non_negative("-0.1").is_err());
-        assert_eq!(non_negative("0.5"), Ok(0.5));
-        assert!(positive("0").is_err());
-        assert_eq!(positive("2"), Ok(2.0));
-    }
-
-    #[test]
-    fn shutters_parse() {
-        let sh = |open, close| Ok(Shutter { open, close });
-        assert_eq!(shutter("0,1"), sh(0.0, 1.0));
-        assert_eq!(shutter(" -1 , 0.5"), sh(-1.0, 0.5));
-        assert_eq!(shutter("0.5,0.5"), sh(0.5, 0.5));
-        assert!(shutter("1,0").is_err());
-        assert!(shutter("x").is_err());
-        assert!(shutter("0,inf").is_err());
-        assert!(shutter("0,1,2").is_err());
     }
 }

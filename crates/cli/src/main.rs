@@ -34,6 +34,7 @@ mod parts;
 mod radiosity;
 mod render;
 mod tracer;
+mod values;
 
 use std::path::Path;
 use std::process::ExitCode;
