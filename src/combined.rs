@@ -82,12 +82,7 @@ impl IndirectLight {
                 .collect(),
             None => mesh.vertex_values(&indirect(solved, radiosity, &geometry)),
         };
-        let extent = mesh
-            .positions
-            .iter()
-            .fold(strahl_geometry::Aabb::EMPTY, |b, p| b.grow(*p))
-            .extent()
-            .length();
+        let extent = extent(&mesh);
         let (triangles, _) = mesh.triangles();
         Self {
             mesh,
@@ -103,6 +98,15 @@ impl IndirectLight {
     pub fn mesh(&self) -> &PatchMesh {
         &self.mesh
     }
+}
+
+/// The diagonal of `mesh`'s bounding box (the scale of its lookups' offsets).
+fn extent(mesh: &PatchMesh) -> f32 {
+    mesh.positions
+        .iter()
+        .fold(strahl_geometry::Aabb::EMPTY, |b, p| b.grow(*p))
+        .extent()
+        .length()
 }
 
 /// `H_ind / π` per patch from the solution's form-factor matrix (computed with `radiosity`'s

@@ -214,11 +214,7 @@ fn versus_mitsuba() {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args()
-        .skip(1)
-        .filter(|a| !a.starts_with('-'))
-        .collect();
-    let on = |s: &str| args.is_empty() || args.iter().any(|a| a == s);
+    let on = measure::sections();
     if on("mitsuba") {
         versus_mitsuba();
     }

@@ -286,11 +286,7 @@ fn caustic() {
 }
 
 fn main() {
-    let args: Vec<String> = std::env::args()
-        .skip(1)
-        .filter(|a| !a.starts_with('-'))
-        .collect();
-    let on = |s: &str| args.is_empty() || args.iter().any(|a| a == s);
+    let on = measure::sections();
     if on("caustic") {
         caustic();
     }

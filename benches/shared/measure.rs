@@ -30,3 +30,13 @@ pub(crate) fn env_list(name: &str, default: &[u32]) -> Vec<u32> {
         |s| s.split(',').filter_map(|x| x.trim().parse().ok()).collect(),
     )
 }
+
+/// The sections named on the command line (`cargo bench --bench NAME -- SECTION…`), as a
+/// test: every section when none is named.
+pub(crate) fn sections() -> impl Fn(&str) -> bool {
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    move |s: &str| args.is_empty() || args.iter().any(|a| a == s)
+}

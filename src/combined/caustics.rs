@@ -128,13 +128,7 @@ pub(crate) fn without_glass(scene: &Scene) -> Result<Option<Scene>, RadiosityErr
 /// came from, among `patches`, built over `mesh.primitives()`), on its front side.
 pub(crate) fn received(mesh: &PatchMesh, patches: &Accelerator, map: &PhotonMap) -> Vec<Vec3> {
     let (_, owner) = mesh.triangles();
-    let extent = mesh
-        .positions
-        .iter()
-        .fold(strahl_geometry::Aabb::EMPTY, |b, p| b.grow(*p))
-        .extent()
-        .length();
-    let reach = 1e-3 * extent;
+    let reach = 1e-3 * super::extent(mesh);
     let mut h = vec![Vec3::ZERO; mesh.len()];
     for p in map.photons().iter().filter(|p| for_radiosity(p)) {
         let ray = Ray::new(p.point + reach * p.from, -p.from).with_range(0.0, 2.0 * reach);

@@ -15,7 +15,7 @@ use crate::photon::Visible;
 use crate::sampler::Dist;
 use crate::stats::RenderStats;
 use crate::tree::{RayKind, RayNode, RayTree, Stop};
-use crate::view::View;
+use crate::view::{View, facing};
 use crate::whitted::Whitted;
 
 /// What a vertex leads to.
@@ -130,30 +130,11 @@ impl Whitted {
             self.finish(cx, node, None, None, background, weight, Stop::NoHit);
             return Step::Done(background);
         };
-        let prim = &view.primitives[hit.primitive as usize];
         // A moving primitive is where it is at the ray's time.
-        let shift = match view.motion.get(hit.primitive as usize) {
-            Some(&m) if m != Vec3::ZERO => ray.time * m,
-            _ => Vec3::ZERO,
-        };
-        let at = if shift == Vec3::ZERO {
-            prim.surface(ray, &hit)
-        } else {
-            prim.translated(shift).surface(ray, &hit)
-        };
+        let (at, shift) = view.locate(ray, &hit);
         let d = ray.direction.normalize();
         let (material, shading, lit) = view.surface(&hit, &at, shift, ray, depth);
-        let front = at.normal.dot(d) < 0.0;
-        // `g` decides sides (the geometric normal, toward the viewer), `n` shades: the
-        // shading normal turned the same way, unless it faces away from the viewer.
-        let g = if front { at.normal } else { -at.normal };
-        let n = match shading {
-            Some(s) => {
-                let s = if front { s } else { -s };
-                if s.dot(d) < 0.0 { s } else { g }
-            }
-            None => g,
-        };
+        let (front, g, n) = facing(at.normal, shading, d);
         // Shadow rays start on the curved surface of the vertex normals (the terminator),
         // seen from the front; otherwise at the hit.
         let smooth = shading.is_some();

@@ -160,7 +160,7 @@ impl Whitted {
                             for k in samples.clone() {
                                 let px = UVec2::new(x, y);
                                 let film = Vec2::new(x as f32, y as f32) + offsets[k as usize];
-                                let l = self.sample(&view, film, px, k, &mut stats, None);
+                                let l = self.sample(&view, film, px, k, &mut stats, None, None);
                                 out.add_sample(x, y, l);
                             }
                         }
@@ -225,23 +225,10 @@ impl Whitted {
     }
 
     /// The radiance of one eye ray through film position `film` (pixel units), sample
-    /// `index` of pixel `pixel` (which selects the distributed tracer's random numbers).
-    fn sample(
-        &self,
-        view: &View<'_>,
-        film: Vec2,
-        pixel: UVec2,
-        index: u32,
-        stats: &mut RenderStats,
-        tree: Option<&mut RayTree>,
-    ) -> Vec3 {
-        self.camera_path(view, film, pixel, index, stats, tree, None)
-    }
-
-    /// [`Whitted::sample`], for photon mapping's camera pass with the slot for its visible
-    /// point.
+    /// `index` of pixel `pixel` (which selects the distributed tracer's random numbers); for
+    /// photon mapping's camera pass, with the slot for its visible point.
     #[allow(clippy::too_many_arguments)]
-    pub(crate) fn camera_path(
+    pub(crate) fn sample(
         &self,
         view: &View<'_>,
         film: Vec2,
@@ -292,7 +279,15 @@ impl Whitted {
         stats: &mut RenderStats,
     ) -> Vec3 {
         let at = |o: Vec2, stats: &mut RenderStats| {
-            self.sample(view, p + o, p.as_uvec2(), dyadic_index(o), stats, None)
+            self.sample(
+                view,
+                p + o,
+                p.as_uvec2(),
+                dyadic_index(o),
+                stats,
+                None,
+                None,
+            )
         };
         let c = [
             at(Vec2::ZERO, stats),
@@ -333,6 +328,7 @@ impl Whitted {
                 p.as_uvec2(),
                 dyadic_index(o + q),
                 stats,
+                None,
                 None,
             )
         };
@@ -375,6 +371,7 @@ impl Whitted {
             0,
             &mut stats,
             Some(&mut tree),
+            None,
         );
         (tree, l)
     }
@@ -385,7 +382,15 @@ impl Whitted {
     pub fn radiance(&self, scene: &Scene, geometry: &dyn Intersect, film: Vec2) -> Vec3 {
         let view = View::new(scene, geometry, None);
         let pixel = film.floor().max(Vec2::ZERO).as_uvec2();
-        self.sample(&view, film, pixel, 0, &mut RenderStats::default(), None)
+        self.sample(
+            &view,
+            film,
+            pixel,
+            0,
+            &mut RenderStats::default(),
+            None,
+            None,
+        )
     }
 }
 

@@ -22,6 +22,24 @@ pub(crate) struct DistSettings {
     pub(crate) path: Option<Roulette>,
 }
 
+/// Which side of a surface of geometric normal `normal` the unit direction `d` arrives at
+/// (`true`: the front), and the geometric and shading normals turned toward where `d` comes
+/// from: `g` decides sides, `n` shades (the shading normal turned the same way, unless it
+/// faces away from the viewer).
+#[inline(always)]
+pub(crate) fn facing(normal: Vec3, shading: Option<Vec3>, d: Vec3) -> (bool, Vec3, Vec3) {
+    let front = normal.dot(d) < 0.0;
+    let g = if front { normal } else { -normal };
+    let n = match shading {
+        Some(s) => {
+            let s = if front { s } else { -s };
+            if s.dot(d) < 0.0 { s } else { g }
+        }
+        None => g,
+    };
+    (front, g, n)
+}
+
 /// The scene as seen by a render.
 pub(crate) struct View<'a> {
     pub(crate) scene: &'a Scene,
@@ -125,6 +143,23 @@ impl<'a> View<'a> {
             blur,
             ambient: None,
         }
+    }
+
+    /// The surface point of `hit` along `ray`, where its primitive is at the ray's time (a
+    /// moving primitive is shifted), and that shift.
+    #[inline(always)]
+    pub(crate) fn locate(&self, ray: &Ray, hit: &Hit) -> (SurfacePoint, Vec3) {
+        let prim = &self.primitives[hit.primitive as usize];
+        let shift = match self.motion.get(hit.primitive as usize) {
+            Some(&m) if m != Vec3::ZERO => ray.time * m,
+            _ => Vec3::ZERO,
+        };
+        let at = if shift == Vec3::ZERO {
+            prim.surface(ray, hit)
+        } else {
+            prim.translated(shift).surface(ray, hit)
+        };
+        (at, shift)
     }
 
     /// The material of primitive `p`.

@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{geometry, quad};
+use common::{busy_box, geometry, glass_ball, quad};
 use glam::Vec3;
 use strahl_sampling::Pattern;
 use strahl_scene::{Camera, Environment, Material, ObjectDesc, Scene, Unlit};
@@ -31,50 +31,6 @@ fn path(spp: u32, pattern: Pattern) -> PathTracer {
         },
         ..p
     }
-}
-
-/// Every material and dimension at once: the box with a glass sphere (Fresnel), a glossy
-/// mirror sphere and a Phong block, seen through a thin lens with a moving sphere.
-fn busy_box(size: u32) -> Scene {
-    let c = cornell(size);
-    let camera = c
-        .camera()
-        .with_thin_lens(15.0, 900.0)
-        .with_shutter(0.0, 1.0);
-    c.to_builder()
-        .camera(camera)
-        .material(
-            "glass",
-            Material::default().with_transmission(Vec3::ONE, 1.5),
-        )
-        .material(
-            "glossy",
-            Material::default()
-                .with_mirror(Vec3::splat(0.8))
-                .with_gloss(100.0),
-        )
-        .material(
-            "plastic",
-            Material::diffuse(Vec3::new(0.2, 0.3, 0.6)).with_specular(Vec3::splat(0.3), 40.0),
-        )
-        .object(ObjectDesc::sphere(
-            "glass",
-            Vec3::new(400.0, 80.0, 150.0),
-            80.0,
-            "glass",
-        ))
-        .object(ObjectDesc::sphere(
-            "glossy",
-            Vec3::new(150.0, 330.0, 300.0),
-            60.0,
-            "glossy",
-        ))
-        .object(
-            ObjectDesc::sphere("moving", Vec3::new(200.0, 60.0, 100.0), 50.0, "plastic")
-                .moving(Vec3::new(40.0, 0.0, 0.0)),
-        )
-        .build()
-        .unwrap()
 }
 
 /// The film and the counters agree bit for bit on 1 and 2 threads and tiles of 1, 5 and 16
@@ -126,23 +82,7 @@ fn same_image_for_any_thread_count_and_tile_size() {
 #[test]
 fn glass_sphere_vanishes_in_a_uniform_environment() {
     let l = Vec3::new(1.0, 0.5, 0.25);
-    let scene = Scene::builder()
-        .camera(Camera::new(
-            Vec3::new(0.0, 0.0, -3.0),
-            Vec3::ZERO,
-            Vec3::Y,
-            45.0,
-            32,
-            32,
-        ))
-        .environment(Environment::uniform(l))
-        .material(
-            "glass",
-            Material::default().with_transmission(Vec3::ONE, 1.5),
-        )
-        .object(ObjectDesc::sphere("ball", Vec3::ZERO, 1.0, "glass"))
-        .build()
-        .unwrap();
+    let scene = glass_ball(l, 32);
     let mut p = path(256, Pattern::Sobol);
     p.base.base.fresnel = true;
     let render = p.render(&scene, &geometry(&scene));

@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{geometry, quad};
+use common::{busy_box, geometry, glass_ball, quad};
 use glam::Vec3;
 use strahl_scene::{
     Camera, Environment, Film, Light, Material, ObjectDesc, Part, Scene, Split, Unlit,
@@ -200,23 +200,7 @@ fn furnace_at_64_passes() {
 #[test]
 fn glass_sphere_vanishes_in_a_uniform_environment() {
     let l = Vec3::new(1.0, 0.5, 0.25);
-    let scene = Scene::builder()
-        .camera(Camera::new(
-            Vec3::new(0.0, 0.0, -3.0),
-            Vec3::ZERO,
-            Vec3::Y,
-            45.0,
-            16,
-            16,
-        ))
-        .environment(Environment::uniform(l))
-        .material(
-            "glass",
-            Material::default().with_transmission(Vec3::ONE, 1.5),
-        )
-        .object(ObjectDesc::sphere("ball", Vec3::ZERO, 1.0, "glass"))
-        .build()
-        .unwrap();
+    let scene = glass_ball(l, 16);
     let mut s = sppm(256, 1000);
     s.base.base.base.fresnel = true;
     let out = s.render(&scene, &geometry(&scene));
@@ -230,50 +214,6 @@ fn glass_sphere_vanishes_in_a_uniform_environment() {
         .fold(0.0f32, f32::max);
     eprintln!("glass sphere: worst pixel {:.3} %", 100.0 * worst);
     assert!(worst <= 0.01, "worst pixel {worst}");
-}
-
-/// The box with a glass sphere, a glossy mirror, Phong and a moving sphere through a lens.
-fn busy_box(size: u32) -> Scene {
-    let c = strahl_scene::presets::cornell_box();
-    let camera = c
-        .camera()
-        .with_resolution(size, size)
-        .with_thin_lens(15.0, 900.0)
-        .with_shutter(0.0, 1.0);
-    c.to_builder()
-        .camera(camera)
-        .material(
-            "glass",
-            Material::default().with_transmission(Vec3::ONE, 1.5),
-        )
-        .material(
-            "glossy",
-            Material::default()
-                .with_mirror(Vec3::splat(0.8))
-                .with_gloss(100.0),
-        )
-        .material(
-            "plastic",
-            Material::diffuse(Vec3::new(0.2, 0.3, 0.6)).with_specular(Vec3::splat(0.3), 40.0),
-        )
-        .object(ObjectDesc::sphere(
-            "glass",
-            Vec3::new(400.0, 80.0, 150.0),
-            80.0,
-            "glass",
-        ))
-        .object(ObjectDesc::sphere(
-            "glossy",
-            Vec3::new(150.0, 330.0, 300.0),
-            60.0,
-            "glossy",
-        ))
-        .object(
-            ObjectDesc::sphere("moving", Vec3::new(200.0, 60.0, 100.0), 50.0, "plastic")
-                .moving(Vec3::new(40.0, 0.0, 0.0)),
-        )
-        .build()
-        .unwrap()
 }
 
 /// Films and counters bit-identical on 1 and 2 threads; three parts split by samples (whole

@@ -307,15 +307,8 @@ impl Sppm {
                     let at = UVec2::new(x as u32, y as u32);
                     let film =
                         at.as_vec2() + SobolPixel::new(at, passes, whitted.seed).sample_2d(pass, 0);
-                    let l = whitted.camera_path(
-                        &view,
-                        film,
-                        at,
-                        pass,
-                        &mut s,
-                        None,
-                        Some(&mut px.visible),
-                    );
+                    let l =
+                        whitted.sample(&view, film, at, pass, &mut s, None, Some(&mut px.visible));
                     px.direct += l.as_dvec3();
                 }
                 s

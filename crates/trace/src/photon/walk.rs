@@ -10,7 +10,7 @@ use crate::light::{Lobes, Mis};
 use crate::path::Roulette;
 use crate::sampler::Dist;
 use crate::stats::RenderStats;
-use crate::view::View;
+use crate::view::{View, facing};
 use crate::whitted::Whitted;
 
 use super::emit::Sources;
@@ -111,27 +111,10 @@ impl Tracer<'_> {
             let Some(hit) = geometry.intersect(&ray) else {
                 break;
             };
-            let prim = &view.primitives[hit.primitive as usize];
-            let shift = match view.motion.get(hit.primitive as usize) {
-                Some(&m) if m != Vec3::ZERO => ray.time * m,
-                _ => Vec3::ZERO,
-            };
-            let at = if shift == Vec3::ZERO {
-                prim.surface(&ray, &hit)
-            } else {
-                prim.translated(shift).surface(&ray, &hit)
-            };
+            let (at, shift) = view.locate(&ray, &hit);
             let d = ray.direction.normalize();
             let (material, shading, _) = view.surface(&hit, &at, shift, &ray, depth);
-            let front = at.normal.dot(d) < 0.0;
-            let g = if front { at.normal } else { -at.normal };
-            let n = match shading {
-                Some(s) => {
-                    let s = if front { s } else { -s };
-                    if s.dot(d) < 0.0 { s } else { g }
-                }
-                None => g,
-            };
+            let (front, g, n) = facing(at.normal, shading, d);
             let local = material.diffuse != Vec3::ZERO || material.specular != Vec3::ZERO;
             let store = match self.keep {
                 Photons::All => true,

@@ -3,7 +3,7 @@
 
 use glam::{DVec3, Vec2, Vec3};
 use strahl_geometry::PrimitiveList;
-use strahl_scene::{Camera, Mesh, Scene};
+use strahl_scene::{Camera, Material, Mesh, ObjectDesc, Scene};
 
 /// The parallelogram `p0, p0 + e0, p0 + e0 + e1, p0 + e1` as two triangles whose geometric
 /// normal is `e0 × e1`.
@@ -100,4 +100,71 @@ pub(crate) fn independent(
         stratified: false,
         direct,
     }
+}
+
+/// Every material and dimension at once: the box with a glass sphere (Fresnel), a glossy
+/// mirror sphere and a Phong block, seen through a thin lens with a moving sphere.
+pub(crate) fn busy_box(size: u32) -> Scene {
+    let c = strahl_scene::presets::cornell_box();
+    let camera = c
+        .camera()
+        .with_resolution(size, size)
+        .with_thin_lens(15.0, 900.0)
+        .with_shutter(0.0, 1.0);
+    c.to_builder()
+        .camera(camera)
+        .material(
+            "glass",
+            Material::default().with_transmission(Vec3::ONE, 1.5),
+        )
+        .material(
+            "glossy",
+            Material::default()
+                .with_mirror(Vec3::splat(0.8))
+                .with_gloss(100.0),
+        )
+        .material(
+            "plastic",
+            Material::diffuse(Vec3::new(0.2, 0.3, 0.6)).with_specular(Vec3::splat(0.3), 40.0),
+        )
+        .object(ObjectDesc::sphere(
+            "glass",
+            Vec3::new(400.0, 80.0, 150.0),
+            80.0,
+            "glass",
+        ))
+        .object(ObjectDesc::sphere(
+            "glossy",
+            Vec3::new(150.0, 330.0, 300.0),
+            60.0,
+            "glossy",
+        ))
+        .object(
+            ObjectDesc::sphere("moving", Vec3::new(200.0, 60.0, 100.0), 50.0, "plastic")
+                .moving(Vec3::new(40.0, 0.0, 0.0)),
+        )
+        .build()
+        .unwrap()
+}
+
+/// A clear glass sphere (η = 1.5, no absorption) of radius 1 at the origin in a uniform
+/// environment `l`, seen from 3 units away at `size` × `size`.
+pub(crate) fn glass_ball(l: Vec3, size: u32) -> Scene {
+    Scene::builder()
+        .camera(Camera::new(
+            Vec3::new(0.0, 0.0, -3.0),
+            Vec3::ZERO,
+            Vec3::Y,
+            45.0,
+            size,
+            size,
+        ))
+        .environment(strahl_scene::Environment::uniform(l))
+        .material(
+            "glass",
+            Material::default().with_transmission(Vec3::ONE, 1.5),
+        )
+        .object(ObjectDesc::sphere("ball", Vec3::ZERO, 1.0, "glass"))
+        .build()
+        .unwrap()
 }
