@@ -130,8 +130,17 @@ impl Whitted {
             self.finish(cx, node, None, None, background, weight, Stop::NoHit);
             return Step::Done(background);
         };
+        let prim = &view.primitives[hit.primitive as usize];
         // A moving primitive is where it is at the ray's time.
-        let (at, shift) = view.locate(ray, &hit);
+        let shift = match view.motion.get(hit.primitive as usize) {
+            Some(&m) if m != Vec3::ZERO => ray.time * m,
+            _ => Vec3::ZERO,
+        };
+        let at = if shift == Vec3::ZERO {
+            prim.surface(ray, &hit)
+        } else {
+            prim.translated(shift).surface(ray, &hit)
+        };
         let d = ray.direction.normalize();
         let (material, shading, lit) = view.surface(&hit, &at, shift, ray, depth);
         let (front, g, n) = facing(at.normal, shading, d);
@@ -288,7 +297,12 @@ impl Whitted {
                             n,
                             g,
                             d,
-                            material,
+                            local: strahl_scene::Material {
+                                diffuse: material.diffuse,
+                                specular: material.specular,
+                                shininess: material.shininess,
+                                ..strahl_scene::Material::default()
+                            },
                             weight: walk.throughput / c.local,
                         });
                         cx.stats.path_ended(depth);

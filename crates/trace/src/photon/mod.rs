@@ -172,7 +172,8 @@ pub(crate) struct Visible {
     pub(crate) n: Vec3,
     pub(crate) g: Vec3,
     pub(crate) d: Vec3,
-    pub(crate) material: Material,
+    /// The local model there (ρ, kₛ and n of the material; nothing else of it).
+    pub(crate) local: Material,
     /// The camera path's weight β (over the local model's probability).
     pub(crate) weight: Vec3,
 }
@@ -425,7 +426,7 @@ fn gather(
         if p.point.distance_squared(v.point) >= r2 || p.from.dot(v.g) <= 0.0 {
             return;
         }
-        let f = v.material.diffuse_brdf() + v.material.phong_brdf(mirror.dot(p.from));
+        let f = v.local.diffuse_brdf() + v.local.phong_brdf(mirror.dot(p.from));
         found.push((i, f * p.flux));
     });
     // Summed in the order shot: the same whatever the grid's cells (which follow the radii of
