@@ -36,7 +36,9 @@ use super::IndirectLight;
 /// radiosity solution every path with a diffuse bounce before the eye's hit, and the traced
 /// mirror and glass rays the eye's specular paths. Not carried: light from a diffuse surface
 /// off a mirror onto another (D S D by mirrors): mirrors are black occluders in the radiosity
-/// pass. With hierarchical radiosity (solved on the input polygons, with uniform emission per
+/// pass; and glass's focusing of diffuse light (the radiosity pass sees through it straight):
+/// on the caustic scene the ceiling above the sphere, which sees the bright caustic through
+/// it, comes out 4 % too dark near the light. With hierarchical radiosity (solved on the input polygons, with uniform emission per
 /// polygon) only the eye's caustics are added, and glass stays an occluder.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Caustics {
