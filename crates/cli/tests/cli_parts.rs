@@ -18,7 +18,18 @@ fn settings(pipeline: &str) -> Vec<&'static str> {
         "distributed" => v.extend(["--pipeline", "distributed"]),
         "path" => v.extend(["--pipeline", "path", "--fresnel"]),
         "photon" => v.extend(["--pipeline", "photon", "--fresnel", "--photons", "500"]),
-        _ => v.extend(["--pipeline", "radiosity-trace", "--patches", "150"]),
+        // A dim environment: the photon pass runs too (it needs the light radiosity
+        // cannot see).
+        _ => v.extend([
+            "--pipeline",
+            "radiosity-trace",
+            "--patches",
+            "150",
+            "--environment",
+            "0.2,0.2,0.2",
+            "--caustic-photons",
+            "20000",
+        ]),
     }
     v
 }
