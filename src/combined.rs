@@ -34,6 +34,7 @@ use strahl_scene::Scene;
 use strahl_trace::{Ambient, Control, Distributed, Render};
 
 mod caustics;
+mod glass;
 
 pub use caustics::{CAUSTIC_RADIUS, Caustics};
 
@@ -236,9 +237,17 @@ impl RadiosityTrace {
             Some(m) if flat => Some(caustics::received(&mesh, &patches, m)),
             _ => None,
         };
+        // With the photon pass, form-factor rays refract through glass.
+        let through = clear
+            .as_ref()
+            .and_then(|_| glass::ThroughGlass::new(scene, &patches));
+        let geometry_ff: &dyn Intersect = match &through {
+            Some(t) => t,
+            None => &patches,
+        };
         let solved = self
             .radiosity
-            .solve_received(mesh, &patches, received.as_deref())?;
+            .solve_received(mesh, geometry_ff, received.as_deref())?;
         // Hierarchical radiosity solves on the input polygons and returns its leaves.
         let patches = if solved.hierarchy.is_some() {
             Accelerator::new(solved.mesh.primitives())

@@ -20,21 +20,34 @@ fn caustic_scene(size: u32) -> Scene {
 
 /// The mean of the pixels of rows `rows` and columns `cols` (all channels).
 fn mean(image: &Image, rows: std::ops::Range<u32>, cols: std::ops::Range<u32>) -> f64 {
-    let mut s = 0.0f64;
-    let n = rows.len() * cols.len();
+    mean_where(image, rows, cols, |_, _| true)
+}
+
+/// [`mean`] over the pixels (x, y) where `keep` holds.
+fn mean_where(
+    image: &Image,
+    rows: std::ops::Range<u32>,
+    cols: std::ops::Range<u32>,
+    keep: impl Fn(u32, u32) -> bool,
+) -> f64 {
+    let (mut s, mut n) = (0.0f64, 0u32);
     for y in rows {
         for x in cols.clone() {
-            let p = image.get(x, y);
-            s += f64::from(p.x + p.y + p.z) / 3.0;
+            if keep(x, y) {
+                let p = image.get(x, y);
+                s += f64::from(p.x + p.y + p.z) / 3.0;
+                n += 1;
+            }
         }
     }
-    s / n as f64
+    s / f64::from(n)
 }
 
 /// The caustic scene at 64²: over the floor around the sphere's foot (rows 52–59, columns
 /// 24–40), where the caustic and the sphere's shadow are, radiosity + ray tracing's mean
 /// lies within 5 % of photon mapping's (256 passes; its own noise there is below 1 %); with
-/// `--no-caustics` it is 40 % or more below (the light through the glass is missing).
+/// `--no-caustics` it is 40 % or more below (the light through the glass is missing). The
+/// ceiling around the light likewise (below).
 #[test]
 fn the_caustic_matches_photon_mapping() {
     let scene = caustic_scene(64);
@@ -49,6 +62,25 @@ fn the_caustic_matches_photon_mapping() {
     assert!(with.photons.0 > 0);
     rt.caustics = None;
     let without = rt.render(&scene).unwrap().render.image();
+    // The ceiling around the light sees the caustic through the sphere (its form-factor
+    // rays refract through the glass): within 3 % of photon mapping; with the glass a black
+    // occluder (no photon pass) 10 % or more below.
+    // (The light's own pixels, radiance 4 and more, left out.)
+    let (cr, cc) = (4..14, 20..44);
+    let off_light = |x, y| reference.get(x, y).max_element() < 2.0;
+    let (ceiling, ceiling_with, ceiling_without) = (
+        mean_where(&reference, cr.clone(), cc.clone(), off_light),
+        mean_where(&with.render.image(), cr.clone(), cc.clone(), off_light),
+        mean_where(&without, cr, cc, off_light),
+    );
+    eprintln!(
+        "ceiling: photon mapping {ceiling:.4}, radiosity-trace {ceiling_with:.4} ({:+.2} %), \
+         without the photon pass {ceiling_without:.4} ({:+.2} %)",
+        100.0 * (ceiling_with / ceiling - 1.0),
+        100.0 * (ceiling_without / ceiling - 1.0)
+    );
+    assert!((ceiling_with / ceiling - 1.0).abs() <= 0.03);
+    assert!(ceiling_without / ceiling <= 0.9);
     let (r, c) = (52..60, 24..40);
     let (truth, a, b) = (
         mean(&reference, r.clone(), c.clone()),

@@ -25,11 +25,11 @@ use super::IndirectLight;
 /// - **At the eye's hits.** The caustic photons (at least one bounce) give the irradiance
 ///   E_c(x) = Σ Φ_p / (N π r²) within the radius r, added as ρ/π · E_c.
 ///
-/// - **Glass in the radiosity pass** is left out of the patches: light passes through it
-///   straight, unrefracted, so that diffuse surfaces see each other through it (D S D) and
-///   the light an area light sends through it (L S D) reaches the patches behind, in the
-///   right amount but not focused (both lose nothing to the Fresnel reflection there). The
-///   area lights' photons through glass are therefore not added to the patches.
+/// - **Glass in the radiosity pass** is not meshed into patches. The ray-cast form factors'
+///   rays refract through it (Snell's law, total internal reflection), so a patch receives
+///   what it sees through the glass, focused as it is (D S D: a ceiling sees the caustic on
+///   the floor through a glass sphere); shadow rays toward emitters stop at it, and the light
+///   that comes through it is the area lights' photons (L S⁺ D, focused).
 ///
 /// So each path is counted once: the tracer's shadow rays carry L D (area lights, point
 /// lights, the environment, unoccluded), the caustic estimate L S⁺ D at the eye's hit, the
@@ -99,15 +99,14 @@ impl Caustics {
     }
 }
 
-/// Whether the radiosity pass takes `p`: all photons of point lights and the environment,
-/// an area light's only after mirrors (its straight hits, and its light through glass, which
-/// the radiosity pass lets through, are the form factors').
+/// Whether the radiosity pass takes `p`: all but an area light's straight hits (the form
+/// factors').
 fn for_radiosity(p: &Photon) -> bool {
-    p.light != LightKind::Area || (p.bounces > 0 && !p.refracted)
+    p.light != LightKind::Area || p.bounces > 0
 }
 
-/// `scene` without its transmissive objects (for the radiosity pass, which lets light through
-/// them), or `None` if it has none.
+/// `scene` without its transmissive objects (the radiosity pass does not mesh glass: its
+/// form-factor rays refract through it), or `None` if it has none.
 pub(crate) fn without_glass(scene: &Scene) -> Result<Option<Scene>, RadiosityError> {
     let glass: Vec<&str> = scene
         .materials()
