@@ -38,6 +38,7 @@ impl Walk {
 
     /// The weight of emission that the current ray finds at `y` on scene primitive `p`
     /// along the unit direction `d`.
+    #[inline]
     pub(crate) fn emission_weight(&self, view: &View<'_>, p: u32, d: Vec3, y: Vec3) -> f32 {
         let (Some(b), Some(settings)) = (&self.bounce, &view.dist) else {
             return 1.0;
@@ -49,6 +50,7 @@ impl Walk {
     }
 
     /// The weight of the environment that the current ray sees along the unit direction `d`.
+    #[inline]
     pub(crate) fn escape_weight(&self, view: &View<'_>, d: Vec3) -> f32 {
         match (&self.bounce, &view.env) {
             (Some(b), Some(env)) => env.escape_weight(d, b.density, b.env_samples),
@@ -151,6 +153,9 @@ pub(crate) fn glossy(dist: &mut Dist, ideal: Vec3, gloss: f32, stats: &mut Rende
 
 /// The path's next ray from `v` (one lobe of `choice`, Russian roulette after
 /// `roulette.depth` bounces), with `walk`'s throughput and bounce updated; or why it ends.
+/// Inlined into both callers (the path tracer's vertex and the photons' walk): with one
+/// caller LLVM inlined it, and a call from the vertex made the path tracer 2 % slower.
+#[inline(always)]
 pub(crate) fn next(
     v: &Vertex<'_>,
     choice: Choice,

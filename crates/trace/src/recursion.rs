@@ -46,7 +46,10 @@ impl Whitted {
     /// Whitted and distributed (`PATH` false): one [`Whitted::vertex`], whose reflection and
     /// refraction rays recurse. The path tracer (`PATH` true, with the view's roulette): the
     /// same vertex in a loop, from vertex to vertex along one path, `weight` its throughput.
-    pub(crate) fn trace<const PATH: bool>(
+    /// Photon mapping's camera paths (`VISIBLE` true, with `cx.visible`): the path tracer's
+    /// loop up to the visible point (a parameter of its own, so that the other tracers'
+    /// vertices carry none of its code).
+    pub(crate) fn trace<const PATH: bool, const VISIBLE: bool>(
         &self,
         view: &View<'_>,
         ray: &Ray,
@@ -58,7 +61,8 @@ impl Whitted {
     ) -> Vec3 {
         let mut walk = Walk::new(weight);
         if !PATH {
-            return match self.vertex::<false>(view, ray, depth, weight, kind, parent, cx, &mut walk)
+            return match self
+                .vertex::<false, false>(view, ray, depth, weight, kind, parent, cx, &mut walk)
             {
                 Step::Next(_) => unreachable!("only paths go on"),
                 Step::Done(l) => l,
@@ -66,7 +70,9 @@ impl Whitted {
         }
         let (mut ray, mut depth) = (*ray, depth);
         loop {
-            match self.vertex::<true>(view, &ray, depth, weight, kind, parent, cx, &mut walk) {
+            match self
+                .vertex::<true, VISIBLE>(view, &ray, depth, weight, kind, parent, cx, &mut walk)
+            {
                 Step::Next(next) => {
                     ray = next;
                     depth += 1;
@@ -83,7 +89,7 @@ impl Whitted {
     /// with the next ray, `walk` updated) or the end of the path ([`Step::Done`] with all it
     /// gathered).
     #[inline(always)]
-    fn vertex<const PATH: bool>(
+    fn vertex<const PATH: bool, const VISIBLE: bool>(
         &self,
         view: &View<'_>,
         ray: &Ray,
@@ -168,7 +174,7 @@ impl Whitted {
         let choice = shares.and_then(|(kr, kt, ..)| Choice::new(&material, kr, kt));
         // Photon mapping's camera paths do not continue from the local model: its direct
         // light takes its own BRDF samples.
-        let sppm = PATH && cx.visible.is_some();
+        let sppm = VISIBLE && cx.visible.is_some();
         let continuation = choice
             .filter(|c| !sppm && c.local > 0.0 && depth < self.max_depth)
             .map(|c| c.local);
@@ -287,7 +293,7 @@ impl Whitted {
             }
             // Photon mapping: the local model, chosen with probability P, makes this the
             // visible point (weight T / P); the mirror and the glass go on (weight 1 / (1 − P)).
-            if let Some(slot) = cx.visible.as_deref_mut() {
+            if let Some(slot) = cx.visible.as_deref_mut().filter(|_| VISIBLE) {
                 let c = &mut choice;
                 if c.local > 0.0 {
                     let on = c.mirror + c.transmission;
@@ -400,7 +406,7 @@ impl Whitted {
                 _ => cx.stats.rays.refraction += 1,
             }
             let next = at.spawn(dir).with_time(ray.time);
-            radiance += k * self.trace::<PATH>(view, &next, depth + 1, w, kind, node, cx);
+            radiance += k * self.trace::<PATH, false>(view, &next, depth + 1, w, kind, node, cx);
         }
         let object = cx
             .tree

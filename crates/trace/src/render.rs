@@ -257,16 +257,20 @@ impl Whitted {
         let ray: Ray = view.camera.ray(film, lens, time);
         stats.rays.primary += 1;
         stats.samples += 1;
+        let camera_pass = visible.is_some();
         let mut cx = Trace {
             stats,
             tree,
             dist: dist.as_mut(),
             visible,
         };
-        if view.dist.is_some_and(|d| d.path.is_some()) {
-            self.trace::<true>(view, &ray, 0, Vec3::ONE, RayKind::Primary, None, &mut cx)
+        let (p, primary) = (Vec3::ONE, RayKind::Primary);
+        if camera_pass {
+            self.trace::<true, true>(view, &ray, 0, p, primary, None, &mut cx)
+        } else if view.dist.is_some_and(|d| d.path.is_some()) {
+            self.trace::<true, false>(view, &ray, 0, p, primary, None, &mut cx)
         } else {
-            self.trace::<false>(view, &ray, 0, Vec3::ONE, RayKind::Primary, None, &mut cx)
+            self.trace::<false, false>(view, &ray, 0, p, primary, None, &mut cx)
         }
     }
 
