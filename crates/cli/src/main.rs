@@ -1,20 +1,23 @@
 //! The `strahl` command-line renderer.
 //!
 //! ```text
-//! strahl render [SCENE] [--pipeline whitted|distributed|gouraud|phong|radiosity|radiosity-trace|path]
+//! strahl render [SCENE] [--pipeline whitted|distributed|gouraud|phong|radiosity|radiosity-trace|path|photon]
 //!               [--width W] [--height H] [--spp N]
 //!               [--pattern grid|random|jitter|poisson|sobol] [--adaptive] [--max-depth D]
 //!               [--min-weight W] [--fresnel] [--seed S] [--threads T] [--exposure E]
 //!               [--out FILE.png|FILE.exr] [--stats FILE.json] [--ray-tree X,Y]
-//!               distributed and path: [--light-samples K] [--direct light|brdf|mis]
+//!               distributed, path and photon: [--light-samples K] [--direct light|brdf|mis]
 //!               [--light-selection all|power|tree] [--emitter-sampling area|solid-angle|projected]
 //!               [--aperture-radius R] [--focus-distance D] [--shutter OPEN,CLOSE]
-//!               path only: [--rr-depth D] [--rr-threshold T]
+//!               path and photon: [--rr-depth D] [--rr-threshold T]
+//!               photon only: [--photons M] [--radius R] [--alpha A]
+//!               radiosity-trace only: [--no-caustics] [--caustic-photons N]
 //!               radiosity only: [--patch-area A | --patches N]
 //!               [--form-factors analytic|hemicube|raycast] [--hemicube-resolution R]
 //!               [--ff-rays K] [--ff-points P] [--solver jacobi|gauss-seidel|progressive]
 //!               [--tolerance T] [--max-iterations N] [--no-reciprocity] [--radiosity-out FILE.ply]
-//!               [--part K/N [--split samples|tiles]] (whitted, distributed, radiosity-trace, path)
+//!               [--part K/N [--split samples|tiles]] (whitted, distributed, radiosity-trace, path,
+//!               photon)
 //! strahl merge PART… --out FILE.exr|FILE.png [--stats FILE.json] [--allow-missing] [--exposure E]
 //! strahl info [SCENE]
 //! strahl compare [SCENE] [--reference FILE.exr] [--size N] [--out DIR] [--quick]
