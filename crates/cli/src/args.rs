@@ -18,7 +18,7 @@ pub(crate) const MAX_ADAPTIVE_DEPTH: u32 = 8;
 /// The most `--light-samples` (shadow rays per shading point and area light).
 pub(crate) const MAX_LIGHT_SAMPLES: u32 = 1 << 12;
 
-/// strahl: classic global illumination (Whitted, distributed and path tracing, radiosity,
+/// strahl: classic global illumination (Whitted, distributed and path tracing, photon mapping,
 /// rasterization) from the command line.
 #[derive(Debug, Parser)]
 #[command(name = "strahl", version, about, long_about = None)]
@@ -42,7 +42,7 @@ pub(crate) enum Command {
     Compare(CompareArgs),
 }
 
-/// The rendering pipelines (more arrive with later tracers).
+/// The rendering pipelines.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
 pub(crate) enum Pipeline {
     /// Recursive ray tracing: shadow rays, Phong, ideal reflection and refraction.
