@@ -19,7 +19,7 @@ pub(crate) const MAX_ADAPTIVE_DEPTH: u32 = 8;
 pub(crate) const MAX_LIGHT_SAMPLES: u32 = 1 << 12;
 
 /// strahl: classic global illumination (Whitted, distributed and path tracing, photon mapping,
-/// rasterization) from the command line.
+/// radiosity, rasterization) from the command line.
 #[derive(Debug, Parser)]
 #[command(name = "strahl", version, about, long_about = None)]
 pub(crate) struct Cli {
