@@ -4,7 +4,7 @@
 
 mod common;
 
-use common::{busy_box, geometry, glass_ball, quad};
+use common::{busy_box, geometry, glass_ball, pool, quad};
 use glam::Vec3;
 use strahl_sampling::Pattern;
 use strahl_scene::{Camera, Environment, Material, ObjectDesc, Scene, Unlit};
@@ -39,12 +39,6 @@ fn path(spp: u32, pattern: Pattern) -> PathTracer {
 fn same_image_for_any_thread_count_and_tile_size() {
     let scene = busy_box(20);
     let geo = geometry(&scene);
-    let pool = |n| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build()
-            .unwrap()
-    };
     for pattern in [Pattern::Sobol, Pattern::Jittered] {
         let mut base = path(4, pattern);
         base.base.base.fresnel = true;

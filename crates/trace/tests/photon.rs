@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{busy_box, geometry, glass_ball, quad};
+use common::{busy_box, geometry, glass_ball, pool, quad};
 use glam::Vec3;
 use strahl_scene::{
     Camera, Environment, Film, Light, Material, ObjectDesc, Part, Scene, Split, Unlit,
@@ -222,12 +222,6 @@ fn glass_sphere_vanishes_in_a_uniform_environment() {
 fn same_image_for_any_thread_count_and_split() {
     let scene = busy_box(20);
     let geo = geometry(&scene);
-    let pool = |n| {
-        rayon::ThreadPoolBuilder::new()
-            .num_threads(n)
-            .build()
-            .unwrap()
-    };
     let mut base = sppm(4, 3000);
     base.base.base.base.fresnel = true;
     base.base.base.base.seed = 3;

@@ -64,7 +64,6 @@ impl Grid {
                 flux: Vec3::ZERO,
                 primitive: 0,
                 bounces: 0,
-                refracted: false,
                 light: super::walk::LightKind::Area,
             },
         );
@@ -145,7 +144,6 @@ mod tests {
                 flux: Vec3::ONE,
                 primitive: 0,
                 bounces: 0,
-                refracted: false,
                 light: crate::photon::LightKind::Area,
             })
             .collect();

@@ -142,7 +142,7 @@ pub struct Pass {
     pub stored: u64,
     /// The mean radius over the pixels with a visible point, after the pass.
     pub mean_radius: f64,
-    /// The largest radius.
+    /// The largest radius over the pixels with a visible point, after the pass.
     pub max_radius: f32,
     /// Wall-clock seconds of the pass, and of its stages: the camera paths (with the direct
     /// light), the photons, the grid and the gathering.
@@ -323,15 +323,9 @@ impl Sppm {
             let (emitted, stored) = (shot.photons.emitted, shot.photons.stored);
             stats += shot;
             let photon_seconds = t.elapsed().as_secs_f64() - camera_seconds;
-            let (mut max_r, mut sum_r, mut seen) = (0.0f32, 0.0f64, 0usize);
-            for p in pixels.iter().filter(|p| p.visible.is_some()) {
-                max_r = max_r.max(p.r as f32);
-                sum_r += p.r;
-                seen += 1;
-            }
             // Cells of the mean diameter (a ball of the mean radius touches at most 8): the
             // few pixels whose radius stays large (where photons rarely come) visit more.
-            let cell = (2.0 * sum_r / seen.max(1) as f64) as f32;
+            let cell = (2.0 * radii(&pixels).1) as f32;
             if !photons.is_empty() && cell > 0.0 {
                 grid.build(&photons, cell);
                 let alpha = f64::from(self.alpha);
@@ -346,16 +340,12 @@ impl Sppm {
                     s
                 });
             }
-            let radii: Vec<f64> = pixels
-                .iter()
-                .filter(|p| p.visible.is_some())
-                .map(|p| p.r)
-                .collect();
+            let (max_radius, mean_radius) = radii(&pixels);
             log.push(Pass {
                 emitted,
                 stored,
-                mean_radius: radii.iter().sum::<f64>() / radii.len().max(1) as f64,
-                max_radius: max_r,
+                mean_radius,
+                max_radius: max_radius as f32,
                 seconds: t.elapsed().as_secs_f64(),
                 camera_seconds,
                 photon_seconds,
@@ -392,6 +382,17 @@ impl Sppm {
             })
         }
     }
+}
+
+/// The largest and the mean radius over the pixels with a visible point (0 without any).
+fn radii(pixels: &[Pixel]) -> (f64, f64) {
+    let (mut max, mut sum, mut n) = (0.0f64, 0.0f64, 0usize);
+    for p in pixels.iter().filter(|p| p.visible.is_some()) {
+        max = max.max(p.r);
+        sum += p.r;
+        n += 1;
+    }
+    (max, sum / n.max(1) as f64)
 }
 
 /// Whether part `part` renders pixel `j` (row-major) of an image `width` wide in tiles of

@@ -32,8 +32,6 @@ pub struct Photon {
     pub primitive: u32,
     /// The bounces before it landed (0: straight from its light).
     pub bounces: u32,
-    /// Whether one of them was a refraction.
-    pub refracted: bool,
     /// The kind of light it came from.
     pub light: LightKind,
 }
@@ -101,7 +99,6 @@ impl Tracer<'_> {
         let mut ray = emitted.ray;
         let mut scratch = RenderStats::default();
         let mut specular_only = true;
-        let mut through_glass = false;
         for depth in 0.. {
             // A caustic photon's path ends where the local model scattered it.
             if matches!(self.keep, Photons::Caustic | Photons::First) && !specular_only {
@@ -129,7 +126,6 @@ impl Tracer<'_> {
                     flux: emitted.flux * walk.throughput,
                     primitive: hit.primitive,
                     bounces: depth,
-                    refracted: through_glass,
                     light: emitted.light,
                 });
                 stats.photons.stored += 1;
@@ -160,7 +156,6 @@ impl Tracer<'_> {
                 mis: Mis::default(),
                 env_samples: 0,
             };
-            let before = scratch.rays.refraction;
             match bounce::next(
                 &v,
                 choice,
@@ -172,7 +167,6 @@ impl Tracer<'_> {
                 Ok(next) => ray = next,
                 Err(_) => break,
             }
-            through_glass |= scratch.rays.refraction > before;
             // The local model's lobe leaves a bounce record; mirror and glass do not.
             specular_only &= walk.bounce.is_none();
         }

@@ -168,3 +168,11 @@ pub(crate) fn glass_ball(l: Vec3, size: u32) -> Scene {
         .build()
         .unwrap()
 }
+
+/// A rayon pool of `n` threads.
+pub(crate) fn pool(n: usize) -> rayon::ThreadPool {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(n)
+        .build()
+        .unwrap()
+}
